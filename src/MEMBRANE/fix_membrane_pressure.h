@@ -1,0 +1,95 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(membrane/pressure,FixMembranePressure);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MEMBRANE_PRESSURE_H
+#define LMP_FIX_MEMBRANE_PRESSURE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixMembranePressure : public Fix {
+ public:
+  FixMembranePressure(class LAMMPS *, int, char **);
+  ~FixMembranePressure() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void setup_pre_neighbor() override;
+  void min_setup(int) override;
+  void pre_neighbor() override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  void read_data_header(char *) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
+  void write_data_header(FILE *, int) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+
+  double memory_usage() override;
+
+  // flux of F = (x,y,0)/2 through triangle (a,b,c), clipped to zlo <= z <= zhi
+  // when clip is true; the sum over an oriented surface is its enclosed volume
+  static double volume_flux(const double *a, const double *b, const double *c, bool clip,
+                            double zlo, double zhi);
+
+ protected:
+  // pressure and the cap planes: a constant or an equal-style variable each
+  double pvalue, capvalue[2];
+  char *pstr, *capstr[2];
+  int pvar, capvar[2];
+  int capflag;
+
+  bigint nfacets;         // total number of facets in the system
+  bigint nfacets_file;    // number in the data file being read
+  int nmax_previous;
+  int *num_facet;         // per atom: facets this atom is part of
+  tagint **facet_atom1, **facet_atom2, **facet_atom3;
+
+  int nfacetlist, maxfacetlist;    // facets this proc computes
+  int **facetlist;                 // local indices (closest images) of the 3 nodes
+
+  double local[6], global[6];    // force[3], area, volume (capped), membrane volume
+  int reduced;
+  int checked;
+
+  void evaluate_variables();
+  void check_facets();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,663 @@
+/* ----------------------------------------------------------------------
+   MEMBRANE package for LAMMPS: DEM triaxial tests inside a flexible membrane.
+
+   fix platen: rigid infinite flat platen in contact with finite-size
+   spheres through LAMMPS's GranularModel (contact_type WALL: the sphere of
+   radius r at signed distance d from the plane has overlap r - d,
+   R_eff = r, m_eff = m_i; the wall point's velocity is that of the platen
+   at the contact point, the wall's angular velocity the platen's).
+
+   The platen is a rigid body with state
+     P = (x0, y0, zp)    pivot: the platen's centre on the sample axis
+     vz                  vertical velocity (translation along z only)
+     n                   unit normal, pointing from the platen into the sample
+     omega               angular velocity, horizontal (omega_z == 0 exactly)
+   and obeys, for mode force, M dvz/dt = Fz_contact + F_applied, and for a
+   free tilt I domega/dt = (tau_x, tau_y, 0), dn/dt = omega x n, with tau the
+   contact torque about P.  The z component of the torque is taken by the
+   constraint (no rotation about the vertical).  The state is advanced with
+   the velocity-Verlet split of fix nve/sphere: half kick + drift in
+   initial_integrate(), contact forces in post_force() (one MPI_Allreduce
+   per step), second half kick in final_integrate().  The normal is turned by
+   the exact rotation about omega by |omega| dt, so it stays a unit vector.
+------------------------------------------------------------------------- */
+
+#include "fix_platen.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "gran_sub_mod.h"
+#include "granular_model.h"
+#include "group.h"
+#include "input.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+using namespace FixConst;
+using namespace MathExtra;
+
+static constexpr int NVALUES = 17;           // length of the global output vector
+static constexpr int NRESTART = 12;          // doubles in the global restart record
+static const char *const modename[] = {"fixed", "velocity", "force"};
+
+/* ---------------------------------------------------------------------- */
+
+FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), model(nullptr), tstr(nullptr), history_one(nullptr)
+{
+  if (narg < 5) utils::missing_cmd_args(FLERR, "fix platen", error);
+
+  if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
+    error->all(FLERR,
+               "Fix platen requires atoms with radius, rmass and omega (e.g. atom_style sphere)");
+  if (domain->dimension != 3) error->all(FLERR, "Fix platen requires a 3d simulation");
+  if (domain->zperiodic) error->all(FLERR, "Fix platen cannot be used with a periodic z dimension");
+
+  if (strcmp(arg[3], "lo") == 0)
+    side = 1;
+  else if (strcmp(arg[3], "hi") == 0)
+    side = -1;
+  else
+    error->all(FLERR, "Fix platen: side must be lo or hi, not {}", arg[3]);
+  zp = utils::numeric(FLERR, arg[4], false, lmp);
+
+  create_attribute = 1;
+  time_integrate = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = NVALUES;
+  global_freq = 1;
+  extvector = 0;
+
+  model = new GranularModel(lmp);
+  model->contact_type = WALL;
+
+  mode = FIXED;
+  tiltflag = 0;
+  target = 0.0;
+  tvar = -1;
+  mass = 0.0;
+  inertia = 0.0;
+  area = 0.0;
+  x0 = y0 = 0.0;
+  double radius = 0.0;
+  int have_model = 0;
+
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "granular") == 0) {
+      if (have_model) error->all(FLERR, "Fix platen: granular keyword given twice");
+      have_model = 1;
+      iarg = model->add_sub_model(arg, iarg + 1, narg, NORMAL);
+      while (iarg < narg) {
+        if (strcmp(arg[iarg], "damping") == 0) {
+          iarg = model->add_sub_model(arg, iarg + 1, narg, DAMPING);
+        } else if (strcmp(arg[iarg], "tangential") == 0) {
+          iarg = model->add_sub_model(arg, iarg + 1, narg, TANGENTIAL);
+        } else if (strcmp(arg[iarg], "rolling") == 0) {
+          iarg = model->add_sub_model(arg, iarg + 1, narg, ROLLING);
+        } else if (strcmp(arg[iarg], "twisting") == 0) {
+          iarg = model->add_sub_model(arg, iarg + 1, narg, TWISTING);
+        } else if (strcmp(arg[iarg], "heat") == 0) {
+          error->all(FLERR, "Fix platen does not support a heat sub-model");
+        } else if (strcmp(arg[iarg], "limit_damping") == 0) {
+          model->limit_damping = 1;
+          iarg++;
+        } else
+          break;    // a fix platen keyword
+      }
+    } else if (strcmp(arg[iarg], "center") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix platen center", error);
+      x0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      y0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "mass") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen mass", error);
+      mass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (mass < 0.0) error->all(FLERR, "Fix platen: mass must be >= 0, not {}", mass);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "inertia") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen inertia", error);
+      inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (inertia < 0.0) error->all(FLERR, "Fix platen: inertia must be >= 0, not {}", inertia);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "radius") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen radius", error);
+      radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (radius <= 0.0) error->all(FLERR, "Fix platen: radius must be > 0, not {}", radius);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "area") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen area", error);
+      area = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (area <= 0.0) error->all(FLERR, "Fix platen: area must be > 0, not {}", area);
+      iarg += 2;
+    } else {
+      int n = parse_mode(narg - iarg, &arg[iarg]);
+      if (n == 0) error->all(FLERR, "Fix platen: unknown keyword {}", arg[iarg]);
+      iarg += n;
+    }
+  }
+  if (!have_model) error->all(FLERR, "Fix platen: missing granular keyword (the contact law)");
+  if (area == 0.0 && radius > 0.0) area = MathConst::MY_PI * radius * radius;
+
+  // same default damping as fix wall/gran
+  if (!model->damping_model) model->construct_sub_model("viscoelastic", DAMPING);
+  model->init();
+
+  size_history = model->size_history;
+  if (model->beyond_contact) size_history += 1;    // touch flag
+  use_history = restart_peratom = (size_history > 0) ? 1 : 0;
+  maxexchange = size_history;
+
+  // initial state: untilted, at rest (velocity mode sets vz in setup)
+  normal[0] = normal[1] = 0.0;
+  normal[2] = (double) side;
+  omega[0] = omega[1] = omega[2] = 0.0;
+  vz = 0.0;
+  fplaten[0] = fplaten[1] = fplaten[2] = 0.0;
+  tplaten[0] = tplaten[1] = tplaten[2] = 0.0;
+  ncontact = nlost = fapplied = 0.0;
+
+  FixPlaten::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  if (use_history)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixPlaten::~FixPlaten()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  delete model;
+  delete[] tstr;
+  memory->destroy(history_one);
+}
+
+/* ----------------------------------------------------------------------
+   parse "mode fixed|velocity V|force F" and "tilt free|frozen" at arg[0];
+   shared by the fix command and fix_modify.  Returns the number of
+   arguments used, 0 if arg[0] is neither keyword.
+------------------------------------------------------------------------- */
+
+int FixPlaten::parse_mode(int narg, char **arg)
+{
+  if (strcmp(arg[0], "mode") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix platen mode", error);
+    int n = 2;
+    delete[] tstr;
+    tstr = nullptr;
+    tvar = -1;
+    target = 0.0;
+    if (strcmp(arg[1], "fixed") == 0) {
+      mode = FIXED;
+      tiltflag = 0;
+    } else if (strcmp(arg[1], "velocity") == 0 || strcmp(arg[1], "force") == 0) {
+      mode = (strcmp(arg[1], "velocity") == 0) ? VELOCITY : FORCE;
+      if (narg < 3) utils::missing_cmd_args(FLERR, std::string("fix platen mode ") + arg[1], error);
+      if (utils::strmatch(arg[2], "^v_"))
+        tstr = utils::strdup(arg[2] + 2);
+      else
+        target = utils::numeric(FLERR, arg[2], false, lmp);
+      n = 3;
+    } else
+      error->all(FLERR, "Fix platen: unknown mode {} (use fixed, velocity or force)", arg[1]);
+    return n;
+  }
+  if (strcmp(arg[0], "tilt") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix platen tilt", error);
+    if (strcmp(arg[1], "free") == 0)
+      tiltflag = 1;
+    else if (strcmp(arg[1], "frozen") == 0)
+      tiltflag = 0;
+    else
+      error->all(FLERR, "Fix platen: tilt must be free or frozen, not {}", arg[1]);
+    return 2;
+  }
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   fix_modify ID mode ... tilt ...: change the mode between runs; position,
+   velocity, tilt, angular velocity and contact history are kept.
+------------------------------------------------------------------------- */
+
+int FixPlaten::modify_param(int narg, char **arg)
+{
+  // a new mode may need a mass, inertia or variable: checked in init()
+  return parse_mode(narg, arg);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::setmask()
+{
+  int mask = 0;
+  mask |= INITIAL_INTEGRATE;
+  mask |= POST_FORCE;
+  mask |= FINAL_INTEGRATE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::init()
+{
+  dt = update->dt;
+  model->dt = dt;
+
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix platen does not support run_style respa");
+
+  if (mode == FORCE && mass <= 0.0)
+    error->all(FLERR, "Fix platen: mode force requires a mass > 0 (keyword mass)");
+  if (tiltflag && mode == FIXED)
+    error->all(FLERR, "Fix platen: tilt free requires mode velocity or force, not fixed");
+  if (tiltflag && inertia <= 0.0)
+    error->all(FLERR, "Fix platen: tilt free requires an inertia > 0 (keyword inertia)");
+  if (tiltflag && (domain->xperiodic || domain->yperiodic))
+    error->all(FLERR, "Fix platen: tilt free requires non-periodic x and y dimensions");
+
+  if (tstr) {
+    tvar = input->variable->find(tstr);
+    if (tvar < 0) error->all(FLERR, "Fix platen: variable {} does not exist", tstr);
+    if (!input->variable->equalstyle(tvar))
+      error->all(FLERR, "Fix platen: variable {} must be an equal-style variable", tstr);
+  }
+
+  // every atom of the group must be a sphere with a radius and a mass
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && (atom->radius[i] <= 0.0 || atom->rmass[i] <= 0.0)) bad++;
+  int allbad;
+  MPI_Allreduce(&bad, &allbad, 1, MPI_INT, MPI_SUM, world);
+  if (allbad)
+    error->all(FLERR, "Fix platen: {} atoms in group {} are not finite-size spheres (radius 0)",
+               allbad, group->names[igroup]);
+
+  // history indices, as in fix wall/gran
+  int next_index = model->beyond_contact ? 1 : 0;
+  for (int i = 0; i < NSUBMODELS; i++) {
+    model->sub_models[i]->history_index = next_index;
+    next_index += model->sub_models[i]->size_history;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlaten::eval_target()
+{
+  if (tvar < 0) return target;
+  modify->clearstep_compute();
+  double value = input->variable->compute_equal(tvar);
+  modify->addstep_compute(update->ntimestep + 1);
+  return value;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::setup(int vflag)
+{
+  if (mode == FIXED) vz = 0.0;
+  if (mode == VELOCITY) vz = eval_target();
+  if (mode == FIXED || !tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   half kick of vz (mode force) and omega (tilt free) with the forces and
+   torques of the last post_force()
+------------------------------------------------------------------------- */
+
+void FixPlaten::kick()
+{
+  const double dth = 0.5 * dt;
+  if (mode == FORCE) vz += dth * (fplaten[2] + fapplied) / mass;
+  if (tiltflag) {
+    omega[0] += dth * tplaten[0] / inertia;
+    omega[1] += dth * tplaten[1] / inertia;
+  }
+  omega[2] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   drift: zp by vz dt, normal turned about omega by |omega| dt (Rodrigues)
+------------------------------------------------------------------------- */
+
+void FixPlaten::drift()
+{
+  zp += dt * vz;
+  const double wlen = len3(omega);
+  if (wlen == 0.0) return;
+  const double theta = wlen * dt;
+  double k[3] = {omega[0] / wlen, omega[1] / wlen, omega[2] / wlen};
+  double kxn[3];
+  cross3(k, normal, kxn);
+  const double kn = dot3(k, normal);
+  const double c = cos(theta), s = sin(theta);
+  for (int d = 0; d < 3; d++) normal[d] = normal[d] * c + kxn[d] * s + k[d] * kn * (1.0 - c);
+  norm3(normal);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::initial_integrate(int /*vflag*/)
+{
+  if (mode == FIXED) {
+    vz = 0.0;
+    omega[0] = omega[1] = omega[2] = 0.0;
+    return;
+  }
+  if (!tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
+  if (mode == VELOCITY) vz = eval_target();
+  kick();
+  drift();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::final_integrate()
+{
+  if (mode == FIXED) return;
+  kick();
+}
+
+/* ----------------------------------------------------------------------
+   contact forces between the platen and the spheres of the group
+------------------------------------------------------------------------- */
+
+void FixPlaten::post_force(int /*vflag*/)
+{
+  model->history_update = update->setupflag ? 0 : 1;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **atomomega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int beyond = model->beyond_contact;
+
+  // sums on this rank: force on platen (3), torque about pivot (3), counts (2)
+  double sums[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+  const double pivot[3] = {x0, y0, zp};
+  double vwall[3], rc[3], rel[3], tmp[3];
+  model->radj = 0.0;
+  model->vj = vwall;
+  model->omegaj = omega;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+
+    sub3(x[i], pivot, rel);
+    const double d = dot3(rel, normal);    // distance of the centre from the plane
+
+    // far from the plane (or through it): no contact, history cleared
+    if (d <= 0.0 || (!beyond && d >= radius[i])) {
+      if (d <= 0.0) sums[7] += 1.0;
+      if (use_history)
+        for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+      continue;
+    }
+
+    scale3(d, normal, model->dx);
+    model->radi = radius[i];
+    if (beyond) model->touch = history_one[i][0];
+    if (!model->check_contact()) {
+      if (use_history)
+        for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+      continue;
+    }
+    if (beyond) history_one[i][0] = 1;
+
+    // velocity of the platen at the contact point xc = x - d n
+    scaleadd3(-d, normal, rel, rc);
+    cross3(omega, rc, vwall);
+    vwall[2] += vz;
+
+    model->meff = rmass[i];
+    model->vi = v[i];
+    model->omegai = atomomega[i];
+    if (use_history) model->history = history_one[i];
+    model->calculate_forces();
+
+    const double *fi = model->forces;
+    const double *ti = model->torquesi;
+    add3(f[i], fi, f[i]);
+    add3(torque[i], ti, torque[i]);
+
+    // reaction on the platen: -F, and the torque about the pivot that
+    // conserves angular momentum: -(x_i - P) x F - torque_i
+    sums[0] -= fi[0];
+    sums[1] -= fi[1];
+    sums[2] -= fi[2];
+    cross3(rel, fi, tmp);
+    sums[3] -= tmp[0] + ti[0];
+    sums[4] -= tmp[1] + ti[1];
+    sums[5] -= tmp[2] + ti[2];
+    sums[6] += 1.0;
+  }
+
+  double all[8];
+  MPI_Allreduce(sums, all, 8, MPI_DOUBLE, MPI_SUM, world);
+  copy3(all, fplaten);
+  copy3(all + 3, tplaten);
+  ncontact = all[6];
+  if (all[7] > nlost && comm->me == 0)
+    error->warning(FLERR, "Fix platen {}: {} atoms have passed through the platen", id, all[7]);
+  nlost = all[7];
+
+  fapplied = (mode == FORCE) ? eval_target() : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::reset_dt()
+{
+  dt = update->dt;
+  model->dt = dt;
+}
+
+/* ----------------------------------------------------------------------
+   global output:
+    1 z of the pivot, 2 vz, 3-4 tilt angles about x and y (radians),
+    5-7 contact force on the platen, 8 its compressive normal component
+    -F.n, 9 stress = (8)/area, 10 number of contacts, 11-12 omega_x,y,
+    13-14 contact torque about the pivot (x,y), 15-17 the platen's axis
+    (unit normal pointing up, +z when untilted)
+------------------------------------------------------------------------- */
+
+double FixPlaten::compute_vector(int n)
+{
+  const double ux = side * normal[0], uy = side * normal[1], uz = side * normal[2];
+  switch (n) {
+    case 0:
+      return zp;
+    case 1:
+      return vz;
+    case 2:
+      return atan2(-uy, uz);
+    case 3:
+      return atan2(ux, uz);
+    case 4:
+    case 5:
+    case 6:
+      return fplaten[n - 4];
+    case 7:
+      return -dot3(fplaten, normal);
+    case 8:
+      return (area > 0.0) ? -dot3(fplaten, normal) / area : 0.0;
+    case 9:
+      return ncontact;
+    case 10:
+    case 11:
+      return omega[n - 10];
+    case 12:
+    case 13:
+      return tplaten[n - 12];
+    case 14:
+      return ux;
+    case 15:
+      return uy;
+    case 16:
+      return uz;
+    default:
+      return 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   global state in the restart file: position, velocity, normal, angular
+   velocity; mode and tilt are written for a consistency warning only
+------------------------------------------------------------------------- */
+
+void FixPlaten::write_restart(FILE *fp)
+{
+  double list[NRESTART + 1];
+  int n = 0;
+  list[n++] = NRESTART;
+  list[n++] = zp;
+  list[n++] = vz;
+  list[n++] = normal[0];
+  list[n++] = normal[1];
+  list[n++] = normal[2];
+  list[n++] = omega[0];
+  list[n++] = omega[1];
+  list[n++] = omega[2];
+  list[n++] = mode;
+  list[n++] = tiltflag;
+  list[n++] = x0;
+  list[n++] = y0;
+  if (comm->me == 0) {
+    int size = n * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), n, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::restart(char *buf)
+{
+  auto *list = (double *) buf;
+  if ((int) list[0] != NRESTART) error->all(FLERR, "Fix platen: incompatible restart data");
+  zp = list[1];
+  vz = list[2];
+  normal[0] = list[3];
+  normal[1] = list[4];
+  normal[2] = list[5];
+  omega[0] = list[6];
+  omega[1] = list[7];
+  omega[2] = list[8];
+  const int oldmode = (int) list[9];
+  const int oldtilt = (int) list[10];
+  if (comm->me == 0 && (oldmode != mode || oldtilt != tiltflag))
+    error->warning(FLERR,
+                   "Fix platen {}: restart file has mode {} tilt {}, using the command's mode {} "
+                   "tilt {}",
+                   id, modename[oldmode], oldtilt ? "free" : "frozen", modename[mode],
+                   tiltflag ? "free" : "frozen");
+  if (normal[2] * side <= 0.0) error->all(FLERR, "Fix platen: restart data is for the other side");
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlaten::memory_usage()
+{
+  double bytes = 0.0;
+  if (use_history) bytes += (double) atom->nmax * size_history * sizeof(double);
+  return bytes;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::grow_arrays(int nmax)
+{
+  if (use_history) memory->grow(history_one, nmax, size_history, "platen:history_one");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int m = 0; m < size_history; m++) history_one[j][m] = history_one[i][m];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::set_arrays(int i)
+{
+  for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::pack_exchange(int i, double *buf)
+{
+  for (int m = 0; m < size_history; m++) buf[m] = history_one[i][m];
+  return size_history;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::unpack_exchange(int nlocal, double *buf)
+{
+  for (int m = 0; m < size_history; m++) history_one[nlocal][m] = buf[m];
+  return size_history;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::pack_restart(int i, double *buf)
+{
+  if (!use_history) return 0;
+  // buf[0] is the record length, as all fixes with per-atom restart data do
+  buf[0] = size_history + 1;
+  for (int m = 0; m < size_history; m++) buf[m + 1] = history_one[i][m];
+  return size_history + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::unpack_restart(int nlocal, int nth)
+{
+  if (!use_history) return;
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < size_history; k++) history_one[nlocal][k] = extra[nlocal][m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::maxsize_restart()
+{
+  return use_history ? size_history + 1 : 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlaten::size_restart(int /*nlocal*/)
+{
+  return use_history ? size_history + 1 : 0;
+}

@@ -1,0 +1,106 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Granular sub-models "fazekas": the MEMBRANE contact law (membrane_contact.h)
+   inside LAMMPS's GranularModel, for pair granular, fix wall/gran(/region)
+   and fix platen.
+   Contributing author: MEMBRANE developers
+------------------------------------------------------------------------- */
+
+#include "gran_sub_mod_fazekas.h"
+
+#include "error.h"
+#include "granular_model.h"
+#include "membrane_contact.h"
+
+using namespace LAMMPS_NS;
+using namespace Granular_NS;
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModNormalFazekas::GranSubModNormalFazekas(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModNormal(gm, lmp), k(0.0)
+{
+  num_coeffs = 2;
+}
+
+void GranSubModNormalFazekas::coeffs_to_local()
+{
+  k = coeffs[0];
+  damp = coeffs[1];
+  if (k <= 0.0 || damp < 0.0)
+    error->all(FLERR, "Granular normal model fazekas: kn must be > 0 and gn >= 0 (got {} {})",
+               k, damp);
+}
+
+double GranSubModNormalFazekas::calculate_forces()
+{
+  // elastic part; damping fazekas adds the rest and clamps the sum
+  return MembraneContact::normal_force(k, 0.0, gm->delta, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModDampingFazekas::GranSubModDampingFazekas(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModDamping(gm, lmp), normal(nullptr)
+{
+  allow_cohesion = 0;
+}
+
+void GranSubModDampingFazekas::init()
+{
+  normal = dynamic_cast<GranSubModNormalFazekas *>(gm->normal_model);
+  if (!normal)
+    error->all(FLERR, "Granular damping model fazekas requires normal model fazekas, not {}",
+               gm->normal_model->name);
+  damp = normal->get_damp();
+}
+
+double GranSubModDampingFazekas::calculate_forces()
+{
+  damp_prefactor = damp * sqrt(gm->delta);
+  const double fn = MembraneContact::normal_force(normal->get_k(), damp, gm->delta, gm->vnnr);
+  return fn - gm->Fnormal;
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModTangentialFazekas::GranSubModTangentialFazekas(GranularModel *gm, LAMMPS *lmp) :
+    GranSubModTangential(gm, lmp), damping_mode(MembraneContact::STABLE)
+{
+  num_coeffs = 3;
+  size_history = MembraneContact::NHISTORY;
+}
+
+void GranSubModTangentialFazekas::coeffs_to_local()
+{
+  k = coeffs[0];
+  damp = coeffs[1];
+  mu = coeffs[2];
+  if (k <= 0.0 || damp < 0.0 || mu < 0.0)
+    error->all(FLERR,
+               "Granular tangential model {}: kt must be > 0, gt >= 0 and mu >= 0 (got {} {} {})",
+               name, k, damp, mu);
+}
+
+void GranSubModTangentialFazekas::calculate_forces()
+{
+  const double gteff = MembraneContact::tangential_damping(damp, gm->meff, gm->dt, damping_mode);
+  MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr, gm->dt,
+                                    gm->history_update, &gm->history[history_index], gm->fs);
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModTangentialFazekasLiteral::GranSubModTangentialFazekasLiteral(GranularModel *gm,
+                                                                       LAMMPS *lmp) :
+    GranSubModTangentialFazekas(gm, lmp)
+{
+  damping_mode = MembraneContact::LITERAL;
+}

@@ -1,0 +1,72 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+#ifdef GRAN_SUB_MOD_CLASS
+// clang-format off
+GranSubModStyle(fazekas,GranSubModNormalFazekas,NORMAL);
+GranSubModStyle(fazekas,GranSubModDampingFazekas,DAMPING);
+GranSubModStyle(fazekas,GranSubModTangentialFazekas,TANGENTIAL);
+GranSubModStyle(fazekas/literal,GranSubModTangentialFazekasLiteral,TANGENTIAL);
+// clang-format on
+#else
+
+#ifndef GRAN_SUB_MOD_FAZEKAS_H
+#define GRAN_SUB_MOD_FAZEKAS_H
+
+#include "gran_sub_mod_damping.h"
+#include "gran_sub_mod_normal.h"
+#include "gran_sub_mod_tangential.h"
+
+namespace LAMMPS_NS {
+namespace Granular_NS {
+
+  // normal: kn*delta^(3/2); coefficients kn gn (gn is used by damping fazekas)
+  class GranSubModNormalFazekas : public GranSubModNormal {
+   public:
+    GranSubModNormalFazekas(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+    double calculate_forces() override;
+    double get_k() const { return k; }
+
+   protected:
+    double k;
+  };
+
+  // damping: -gn*delta^(1/2)*vn, with the total normal force clamped at zero
+  class GranSubModDampingFazekas : public GranSubModDamping {
+   public:
+    GranSubModDampingFazekas(class GranularModel *, class LAMMPS *);
+    void init() override;
+    double calculate_forces() override;
+
+   protected:
+    class GranSubModNormalFazekas *normal;
+  };
+
+  // tangential: kt*xi + gt*vt with the xi and Coulomb caps; coefficients kt gt mu
+  class GranSubModTangentialFazekas : public GranSubModTangential {
+   public:
+    GranSubModTangentialFazekas(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
+    void calculate_forces() override;
+
+   protected:
+    int damping_mode;
+  };
+
+  // the same with the paper's explicit dashpot (may be unstable, see doc)
+  class GranSubModTangentialFazekasLiteral : public GranSubModTangentialFazekas {
+   public:
+    GranSubModTangentialFazekasLiteral(class GranularModel *, class LAMMPS *);
+  };
+
+}    // namespace Granular_NS
+}    // namespace LAMMPS_NS
+
+#endif /*GRAN_SUB_MOD_FAZEKAS_H */
+#endif /*GRAN_SUB_MOD_CLASS_H */

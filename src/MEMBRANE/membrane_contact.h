@@ -1,0 +1,183 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   MEMBRANE package: the contact law of Fazekas, Toeroek, Kertesz and Wolf,
+   written once.  Every contact of the package calls these functions: the
+   pair style gran/fazekas/history (and its /omp variant), and the granular
+   sub-models "fazekas" used by pair_style granular, fix wall/gran,
+   fix wall/gran/region and fix platen.
+
+   normal:      F_n = max(0, kn*delta^(3/2) - gn*delta^(1/2)*vn)
+                vn  = (v_i - v_j).n, n from j to i: vn < 0 when approaching,
+                so damping is repulsive on approach; no attraction (clamp).
+   tangential:  F_t = -kt*xi - gt_eff*v_t            (signs as in LAMMPS)
+                xi  = tangential displacement, 3d lab-frame vector,
+                      d xi/dt = v_t (incl. rotation), kept in the contact
+                      plane by a rotation that preserves |xi|,
+                |xi| <= mu*F_n/kt  (xi shortened),  |F_t| <= mu*F_n.
+   gt_eff:      LITERAL: gt (the paper's explicit scheme)
+                STABLE:  m_t*(1 - exp(-gt*dt/m_t))/dt, m_t = 2/7 m_eff:
+                the dashpot integrated exactly over one step for the
+                contact's effective tangential mass of two rotating solid
+                spheres; it never reverses the relative tangential
+                velocity within a step, whatever gt*dt/m_eff is.
+
+   Contributing author: MEMBRANE developers
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MEMBRANE_CONTACT_H
+#define LMP_MEMBRANE_CONTACT_H
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace MembraneContact {
+
+  enum TangentialDamping { LITERAL = 0, STABLE = 1 };
+
+  // coefficients of one type pair
+  struct Coeffs {
+    double kn, gn, kt, gt, mu;
+  };
+
+  // number of per-contact history values (the 3d tangential displacement)
+  static constexpr int NHISTORY = 3;
+
+  /* normal force magnitude; delta > 0 overlap, vn = v_rel . n */
+
+  static inline double normal_force(double kn, double gn, double delta, double vn)
+  {
+    const double sqrtdelta = sqrt(delta);
+    const double fn = sqrtdelta * (kn * delta - gn * vn);
+    return fn > 0.0 ? fn : 0.0;
+  }
+
+  /* effective tangential dashpot coefficient for a step dt and the
+     pair's translational effective mass meff */
+
+  static inline double tangential_damping(double gt, double meff, double dt, int mode)
+  {
+    if (mode == LITERAL || gt == 0.0 || !(meff > 0.0)) return gt;
+    const double mt = (2.0 / 7.0) * meff;
+    const double a = gt * dt / mt;
+    if (a < 1.0e-8) return gt;
+    return -mt * expm1(-a) / dt;
+  }
+
+  /* tangential force fs (3) from the displacement xi (3, updated in place
+     when update != 0), the unit normal n, the relative tangential velocity
+     at the contact point vt (3, in the plane of n), the clamped normal
+     force fn and the effective dashpot coefficient gteff */
+
+  static inline void tangential_force(double kt, double gteff, double mu, double fn,
+                                      const double *n, const double *vt, double dt,
+                                      int update, double *xi, double *fs)
+  {
+    if (update) {
+      // rotate xi into the current contact plane, keeping its length
+      const double xin = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
+      if (xin != 0.0) {
+        const double len2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+        xi[0] -= xin * n[0];
+        xi[1] -= xin * n[1];
+        xi[2] -= xin * n[2];
+        const double plen2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+        const double s = plen2 > 0.0 ? sqrt(len2 / plen2) : 0.0;
+        xi[0] *= s;
+        xi[1] *= s;
+        xi[2] *= s;
+      }
+      xi[0] += vt[0] * dt;
+      xi[1] += vt[1] * dt;
+      xi[2] += vt[2] * dt;
+
+      // sliding: |xi| <= mu fn / kt
+      const double ximax = kt > 0.0 ? mu * fn / kt : 0.0;
+      const double xi2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+      if (xi2 > ximax * ximax) {
+        const double s = ximax > 0.0 ? ximax / sqrt(xi2) : 0.0;
+        xi[0] *= s;
+        xi[1] *= s;
+        xi[2] *= s;
+      }
+    }
+
+    fs[0] = -kt * xi[0] - gteff * vt[0];
+    fs[1] = -kt * xi[1] - gteff * vt[1];
+    fs[2] = -kt * xi[2] - gteff * vt[2];
+
+    // Coulomb: |F_t| <= mu fn
+    const double fsmax = mu * fn;
+    const double fs2 = fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2];
+    if (fs2 > fsmax * fsmax) {
+      const double s = fsmax > 0.0 ? fsmax / sqrt(fs2) : 0.0;
+      fs[0] *= s;
+      fs[1] *= s;
+      fs[2] *= s;
+    }
+  }
+
+
+  /* one sphere-sphere contact, the geometry as in LAMMPS's GranularModel
+     (n from j to i, relative velocity at the contact point with lever arms
+     radi and radj, torque lever arms radi - delta/2 and radj - delta/2) and
+     the law above.  rsq = |xi - xj|^2 < (radi + radj)^2 must hold.
+     Output: force on i (fij, j gets -fij), torques on i and j, the normal
+     force magnitude (fnout) and the tangential force (fsout, may be null). */
+
+  static inline void pair_contact(const Coeffs &c, int mode, double dt, int update,
+                                  const double *del, double rsq, double radi, double radj,
+                                  const double *vi, const double *vj, const double *omi,
+                                  const double *omj, double meff, double *xi, double *fij,
+                                  double *tori, double *torj, double &fnout, double *fsout)
+  {
+    const double r = sqrt(rsq);
+    const double rinv = 1.0 / r;
+    const double delta = radi + radj - r;
+    const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+
+    const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    const double wr[3] = {radi * omi[0] + radj * omj[0], radi * omi[1] + radj * omj[1],
+                          radi * omi[2] + radj * omj[2]};
+    // v_t at the contact point: vr - vn*n - wr x n
+    const double vt[3] = {vr[0] - vn * n[0] - (wr[1] * n[2] - wr[2] * n[1]),
+                          vr[1] - vn * n[1] - (wr[2] * n[0] - wr[0] * n[2]),
+                          vr[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])};
+
+    const double fn = normal_force(c.kn, c.gn, delta, vn);
+    double fs[3];
+    tangential_force(c.kt, tangential_damping(c.gt, meff, dt, mode), c.mu, fn, n, vt, dt, update,
+                     xi, fs);
+
+    fij[0] = fn * n[0] + fs[0];
+    fij[1] = fn * n[1] + fs[1];
+    fij[2] = fn * n[2] + fs[2];
+
+    // torque on i: -(n x fs) * (radi - delta/2); on j: same direction, (radj - delta/2)
+    const double nxfs[3] = {n[1] * fs[2] - n[2] * fs[1], n[2] * fs[0] - n[0] * fs[2],
+                            n[0] * fs[1] - n[1] * fs[0]};
+    const double li = -(radi - 0.5 * delta), lj = -(radj - 0.5 * delta);
+    tori[0] = li * nxfs[0];
+    tori[1] = li * nxfs[1];
+    tori[2] = li * nxfs[2];
+    torj[0] = lj * nxfs[0];
+    torj[1] = lj * nxfs[1];
+    torj[2] = lj * nxfs[2];
+    fnout = fn;
+    if (fsout) {
+      fsout[0] = fs[0];
+      fsout[1] = fs[1];
+      fsout[2] = fs[2];
+    }
+  }
+}    // namespace MembraneContact
+}    // namespace LAMMPS_NS
+
+#endif

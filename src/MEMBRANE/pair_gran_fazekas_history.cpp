@@ -1,0 +1,310 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   pair gran/fazekas/history: the MEMBRANE contact law (membrane_contact.h)
+   in a hand-written loop on LAMMPS's granular history machinery
+   (FixNeighHistory, inherited from pair gran/hooke/history), with
+   per-type-pair coefficients.
+   Contributing author: MEMBRANE developers
+------------------------------------------------------------------------- */
+
+#include "pair_gran_fazekas_history.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using MembraneContact::Coeffs;
+
+static const char cite_membrane[] =
+    "MEMBRANE package contact law: doi:10.1201/9781439833582.ch24\n\n"
+    "@InProceedings{Fazekas05,\n"
+    " author = {S. Fazekas and J. T\\\"or\\\"ok and J. Kert\\'esz and D. E. Wolf},\n"
+    " title = {Computer simulation of three dimensional shearing of granular materials:\n"
+    "          formation of shear bands},\n"
+    " booktitle = {Powders and Grains 2005},\n"
+    " year = 2005, pages = {223--226}\n}\n\n";
+
+/* ---------------------------------------------------------------------- */
+
+PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE)
+{
+  size_history = MembraneContact::NHISTORY;
+  single_extra = 6;
+}
+
+PairGranFazekasHistory::~PairGranFazekasHistory()
+{
+  memory->destroy(params);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::update_rigid_masses()
+{
+  if (!fix_rigid || neighbor->ago != 0) return;
+  int tmp;
+  int *body = (int *) fix_rigid->extract("body", tmp);
+  auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+  if (atom->nmax > nmax) {
+    memory->destroy(mass_rigid);
+    nmax = atom->nmax;
+    memory->create(mass_rigid, nmax, "pair:mass_rigid");
+  }
+  for (int i = 0; i < atom->nlocal; i++) mass_rigid[i] = body[i] >= 0 ? mass_body[body[i]] : 0.0;
+  comm->forward_comm(this);
+}
+
+// effective mass of a pair; a frozen partner (fix freeze) counts as infinite
+double PairGranFazekasHistory::pair_meff(int i, int j) const
+{
+  double mi = atom->rmass[i], mj = atom->rmass[j];
+  if (fix_rigid) {
+    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+  }
+  const int *mask = atom->mask;
+  if (mask[i] & freeze_group_bit) return mj;
+  if (mask[j] & freeze_group_bit) return mi;
+  return mi * mj / (mi + mj);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  update_rigid_masses();
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  compute_loop(0, list->inum, atom->f, atom->torque,
+               [&](int i, int j, const double *fij, const double *del) {
+                 if (evflag)
+                   ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2],
+                                del[0], del[1], del[2]);
+               });
+}
+
+/* ----------------------------------------------------------------------
+   pair_style gran/fazekas/history [tdamp stable|literal] [limit_damping]
+------------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::settings(int narg, char **arg)
+{
+  tdamp = MembraneContact::STABLE;
+  limit_damping = 1;    // the law never attracts
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "tdamp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history tdamp", error);
+      if (strcmp(arg[iarg + 1], "stable") == 0)
+        tdamp = MembraneContact::STABLE;
+      else if (strcmp(arg[iarg + 1], "literal") == 0)
+        tdamp = MembraneContact::LITERAL;
+      else
+        error->all(FLERR, "Pair style gran/fazekas/history: unknown tdamp value {} (stable or literal)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Pair style gran/fazekas/history: unknown keyword {}", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn gn kt gt mu
+------------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::allocate_params()
+{
+  if (!allocated) allocate();
+  if (!params) {
+    const int n = atom->ntypes;
+    memory->create(params, n + 1, n + 1, "pair:params");
+    for (int i = 0; i <= n; i++)
+      for (int j = 0; j <= n; j++) params[i][j] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  }
+}
+
+void PairGranFazekasHistory::coeff(int narg, char **arg)
+{
+  if (narg != 7)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: expected 'I J kn gn kt gt mu', got {} "
+               "arguments", narg);
+  allocate_params();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  Coeffs c;
+  c.kn = utils::numeric(FLERR, arg[2], false, lmp);
+  c.gn = utils::numeric(FLERR, arg[3], false, lmp);
+  c.kt = utils::numeric(FLERR, arg[4], false, lmp);
+  c.gt = utils::numeric(FLERR, arg[5], false, lmp);
+  c.mu = utils::numeric(FLERR, arg[6], false, lmp);
+  if (c.kn <= 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: kn must be > 0, got {}", c.kn);
+  if (c.gn < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: gn must be >= 0, got {}", c.gn);
+  if (c.kt <= 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: kt must be > 0, got {}", c.kt);
+  if (c.gt < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: gt must be >= 0, got {}", c.gt);
+  if (c.mu < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: mu must be >= 0, got {}", c.mu);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      params[i][j] = params[j][i] = c;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Pair coeff for gran/fazekas/history: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    error->all(FLERR, "Pair style gran/fazekas/history requires atom attributes radius, rmass "
+               "and omega (e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style gran/fazekas/history requires ghost atoms to store velocity: "
+               "use 'comm_modify vel yes'");
+  if (lmp->citeme) lmp->citeme->add(cite_membrane);
+  PairGranHookeHistory::init_style();
+}
+
+double PairGranFazekasHistory::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style gran/fazekas/history: coefficients for types {} {} are not set "
+               "(this law has no mixing rule)", i, j);
+  params[j][i] = params[i][j];
+  return PairGranHookeHistory::init_one(i, j);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::write_restart_settings(FILE *fp)
+{
+  fwrite(&tdamp, sizeof(int), 1, fp);
+}
+
+void PairGranFazekasHistory::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &tdamp, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&tdamp, 1, MPI_INT, 0, world);
+  limit_damping = 1;
+}
+
+void PairGranFazekasHistory::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&params[i][j], sizeof(Coeffs), 1, fp);
+    }
+}
+
+void PairGranFazekasHistory::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate_params();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) utils::sfread(FLERR, &params[i][j], sizeof(Coeffs), 1, fp, nullptr, error);
+        MPI_Bcast(&params[i][j], 5, MPI_DOUBLE, 0, world);
+        params[j][i] = params[i][j];
+      }
+    }
+}
+
+void PairGranFazekasHistory::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    const Coeffs &c = params[i][i];
+    fprintf(fp, "%d %g %g %g %g %g\n", i, c.kn, c.gn, c.kt, c.gt, c.mu);
+  }
+}
+
+void PairGranFazekasHistory::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const Coeffs &c = params[i][j];
+      fprintf(fp, "%d %d %.17g %.17g %.17g %.17g %.17g\n", i, j, c.kn, c.gn, c.kt, c.gt, c.mu);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   for compute pair/local: the force of the stored contact, no update;
+   svector = tangential force (3), |F_t|, normal force, overlap
+------------------------------------------------------------------------- */
+
+double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double rsq,
+                                      double /*factor_coul*/, double /*factor_lj*/,
+                                      double &fforce)
+{
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  const double *radius = atom->radius;
+  const double radsum = radius[i] + radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+
+  // find the history of this pair in i's neighbor list
+  double xi[3] = {0.0, 0.0, 0.0};
+  const int jnum = list->numneigh[i];
+  const int *jlist = list->firstneigh[i];
+  const double *allhistory = fix_history->firstvalue[i];
+  for (int jj = 0; jj < jnum; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) {
+      for (int k = 0; k < 3; k++) xi[k] = allhistory[MembraneContact::NHISTORY * jj + k];
+      break;
+    }
+
+  double **x = atom->x;
+  const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  double fij[3], tori[3], torj[3], fn, fs[3];
+  MembraneContact::pair_contact(params[itype][jtype], tdamp, dt, 0, del, rsq, radius[i], radius[j],
+                                atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
+                                pair_meff(i, j), xi, fij, tori, torj, fn, fs);
+  const double r = sqrt(rsq);
+  fforce = fn / r;
+  svector[0] = fs[0];
+  svector[1] = fs[1];
+  svector[2] = fs[2];
+  svector[3] = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+  svector[4] = fn;
+  svector[5] = radsum - r;
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairGranFazekasHistory::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "tdamp") == 0) return (void *) &tdamp;
+  return nullptr;
+}

@@ -1,0 +1,137 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(gran/fazekas/history,PairGranFazekasHistory);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_GRAN_FAZEKAS_HISTORY_H
+#define LMP_PAIR_GRAN_FAZEKAS_HISTORY_H
+
+#include "atom.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "membrane_contact.h"
+#include "neigh_list.h"
+#include "pair_gran_hooke_history.h"
+#include "update.h"
+
+namespace LAMMPS_NS {
+
+class PairGranFazekasHistory : public PairGranHookeHistory {
+ public:
+  PairGranFazekasHistory(class LAMMPS *);
+  ~PairGranFazekasHistory() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  MembraneContact::Coeffs **params;    // per type pair
+  int tdamp;                           // MembraneContact::STABLE or LITERAL
+
+  void allocate_params();
+  void update_rigid_masses();
+  double pair_meff(int, int) const;
+
+  // the pair loop over ilist[iifrom..iito), written once for the serial and
+  // the OpenMP style; f and torque are the (per-thread) accumulators and
+  // tally(i, j, fij, del) does the energy/virial bookkeeping
+  template <class Tally>
+  void compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
+  {
+    const int update_history = update->setupflag ? 0 : 1;
+    double *const *x = atom->x;
+    double *const *v = atom->v;
+    double *const *omega = atom->omega;
+    const double *radius = atom->radius;
+    const int *type = atom->type;
+    const int nlocal = atom->nlocal;
+    const int newton_pair = force->newton_pair;
+    const double *special_lj = force->special_lj;
+    const int *ilist = list->ilist;
+    const int *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    int **firsttouch = fix_history->firstflag;
+    double **firsthistory = fix_history->firstvalue;
+    constexpr int NH = MembraneContact::NHISTORY;
+    double del[3], fij[3], tori[3], torj[3], fn;
+
+    for (int ii = iifrom; ii < iito; ii++) {
+      const int i = ilist[ii];
+      const double radi = radius[i];
+      const MembraneContact::Coeffs *ci = params[type[i]];
+      int *touch = firsttouch[i];
+      double *allhistory = firsthistory[i];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+
+      for (int jj = 0; jj < jnum; jj++) {
+        int j = jlist[jj];
+        const double factor_lj = special_lj[sbmask(j)];
+        j &= NEIGHMASK;
+        if (factor_lj == 0.0) continue;
+
+        del[0] = x[i][0] - x[j][0];
+        del[1] = x[i][1] - x[j][1];
+        del[2] = x[i][2] - x[j][2];
+        const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+        const double radsum = radi + radius[j];
+        double *history = &allhistory[NH * jj];
+        if (rsq >= radsum * radsum) {
+          touch[jj] = 0;
+          history[0] = history[1] = history[2] = 0.0;
+          continue;
+        }
+        touch[jj] = 1;
+
+        MembraneContact::pair_contact(ci[type[j]], tdamp, dt, update_history, del, rsq, radi,
+                                      radius[j], v[i], v[j], omega[i], omega[j], pair_meff(i, j),
+                                      history, fij, tori, torj, fn, nullptr);
+        if (factor_lj != 1.0)
+          for (int k = 0; k < 3; k++) {
+            fij[k] *= factor_lj;
+            tori[k] *= factor_lj;
+            torj[k] *= factor_lj;
+          }
+        f[i][0] += fij[0];
+        f[i][1] += fij[1];
+        f[i][2] += fij[2];
+        torque[i][0] += tori[0];
+        torque[i][1] += tori[1];
+        torque[i][2] += tori[2];
+        if (newton_pair || j < nlocal) {
+          f[j][0] -= fij[0];
+          f[j][1] -= fij[1];
+          f[j][2] -= fij[2];
+          torque[j][0] += torj[0];
+          torque[j][1] += torj[1];
+          torque[j][2] += torj[2];
+        }
+        tally(i, j, fij, del);
+      }
+    }
+  }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

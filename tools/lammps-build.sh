@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Build LAMMPS with the MEMBRANE package compiled in, in a cache directory
+# outside the clone, keyed by LAMMPS version, build options and a hash of the
+# package sources.  A build whose key exists is reused as it is; a new key
+# (one package file changed) rebuilds through ccache, which shares objects
+# across keys because every path in the compile lines is relative to the cache
+# (ccache base_dir) and the package sources are copied inside the keyed dir.
+#
+# usage: tools/lammps-build.sh --source LAMMPS_SRC --link DIR [--kspace ON|OFF] [--jobs N]
+# Leaves DIR/lmp, DIR/liblammps.so* and DIR/lammps-build pointing at the build.
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")/.." && pwd)
+CACHE=${MEMBRANE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane}
+SRC="" LINK="" KSPACE=OFF JOBS=$(nproc)
+while [ $# -gt 0 ]; do
+  case $1 in
+    --source) SRC=$2; shift 2 ;;
+    --link) LINK=$2; shift 2 ;;
+    --kspace) KSPACE=$2; shift 2 ;;
+    --jobs) JOBS=$2; shift 2 ;;
+    *) echo "lammps-build: ERROR: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[ -n "$SRC" ] && [ -f "$SRC/src/version.h" ] && [ -f "$SRC/cmake/CMakeLists.txt" ] \
+  || { echo "lammps-build: ERROR: --source '$SRC' is not a LAMMPS source tree (no src/version.h, cmake/CMakeLists.txt)" >&2; exit 2; }
+[ -n "$LINK" ] || { echo "lammps-build: ERROR: --link DIR missing" >&2; exit 2; }
+SRC=$(cd "$SRC" && pwd)
+command -v ccache >/dev/null || { echo "lammps-build: ERROR: ccache not found (apt-get install ccache)" >&2; exit 2; }
+
+# every option that goes into the LAMMPS build; part of the key
+OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_SHARED_LIBS=ON -D BUILD_MPI=ON -D BUILD_OMP=ON
+      -D LAMMPS_EXCEPTIONS=ON -D BUILD_TOOLS=OFF -D DOWNLOAD_POTENTIALS=OFF
+      -D PKG_GRANULAR=ON -D PKG_MOLECULE=ON -D PKG_PLUGIN=ON -D PKG_OPENMP=ON
+      -D WITH_PNG=ON -D WITH_JPEG=ON -D WITH_FFMPEG=OFF -D WITH_GZIP=ON)
+if [ "$KSPACE" = ON ]; then OPTS+=(-D PKG_KSPACE=ON -D FFT=FFTW3); else OPTS+=(-D PKG_KSPACE=OFF); fi
+
+PKGFILES=$(cd "$HERE" && ls src/MEMBRANE/* cmake/membrane-in-lammps.cmake | LC_ALL=C sort)
+PKGHASH=$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
+LMPVER=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h" | tr -d ' ')
+OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
+KEY="lammps-${LMPVER}-${OPTHASH}-pkg${PKGHASH}"
+BDIR=$CACHE/build/$KEY
+
+export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=$CACHE CCACHE_NOHASHDIR=1
+ccache --max-size=5G >/dev/null
+
+if [ ! -f "$BDIR/.complete" ]; then
+  echo "lammps-build: building $KEY in $BDIR" >&2
+  mkdir -p "$BDIR/membrane"
+  # the package and the include file live inside the keyed dir (see above)
+  rm -rf "$BDIR/membrane/MEMBRANE"
+  cp -r "$HERE/src/MEMBRANE" "$BDIR/membrane/MEMBRANE"
+  cp "$HERE/cmake/membrane-in-lammps.cmake" "$BDIR/membrane/"
+  start=$(date +%s)
+  (cd "$BDIR" && cmake -S "$SRC/cmake" -B . "${OPTS[@]}" \
+      -D CMAKE_CXX_COMPILER_LAUNCHER=ccache -D CMAKE_C_COMPILER_LAUNCHER=ccache \
+      -D CMAKE_PROJECT_lammps_INCLUDE="$BDIR/membrane/membrane-in-lammps.cmake" \
+      -D MEMBRANE_PACKAGE_DIR="$BDIR/membrane/MEMBRANE" > cmake-configure.log 2>&1) \
+    || { tail -40 "$BDIR/cmake-configure.log" >&2; echo "lammps-build: ERROR: LAMMPS configure failed ($BDIR/cmake-configure.log)" >&2; exit 1; }
+  cmake --build "$BDIR" -j "$JOBS" > "$BDIR/build.log" 2>&1 \
+    || { grep -E "error|Error" "$BDIR/build.log" | head -30 >&2; echo "lammps-build: ERROR: LAMMPS build failed ($BDIR/build.log)" >&2; exit 1; }
+  echo "$(( $(date +%s) - start ))" > "$BDIR/build-seconds"
+  touch "$BDIR/.complete"
+  echo "lammps-build: built $KEY in $(cat "$BDIR/build-seconds") s" >&2
+  # keep the three newest keyed builds; ccache keeps the objects
+  ls -1dt "$CACHE"/build/lammps-* 2>/dev/null | tail -n +4 | xargs -r rm -rf
+else
+  echo "lammps-build: reusing $KEY" >&2
+fi
+touch "$BDIR/.complete"   # mark as recently used for the pruning above
+mkdir -p "$LINK"
+ln -sfn "$BDIR" "$LINK/lammps-build"
+ln -sfn "$BDIR/lmp" "$LINK/lmp"
+for f in "$BDIR"/liblammps.so*; do ln -sfn "$f" "$LINK/$(basename "$f")"; done
+echo "$BDIR"

@@ -1,0 +1,28 @@
+# LAMMPS's force-style regression harness, compiled from the pinned LAMMPS
+# source (unittest/force-styles) against our LAMMPS build and Debian's
+# googletest/libyaml, offline.  YAML files and their inputs live here;
+# membrane_add_yaml_test(<yaml> <tester>) registers one.
+set(LMP_FS ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+add_library(style_tests STATIC ${LMP_FS}/yaml_writer.cpp ${LMP_FS}/error_stats.cpp
+  ${LMP_FS}/test_config_reader.cpp ${LMP_FS}/test_main.cpp)
+target_compile_definitions(style_tests PRIVATE TEST_INPUT_FOLDER=${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(style_tests PUBLIC ${LMP_FS} ${LAMMPS_SOURCE_DIR}/unittest)
+target_link_libraries(style_tests PUBLIC GTest::gmock GTest::gtest PkgConfig::YAML lammps)
+
+foreach(tester test_pair_style test_bond_style test_fix_timestep)
+  add_executable(${tester} ${LMP_FS}/${tester}.cpp)
+  target_link_libraries(${tester} PRIVATE style_tests lammps)
+endforeach()
+
+function(membrane_add_yaml_test yaml tester)
+  get_filename_component(_n ${yaml} NAME_WE)
+  set(tname YAML:${_n})
+  add_test(NAME ${tname} COMMAND ${tester} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/${yaml}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
+    FAIL_REGULAR_EXPRESSION "${MEMBRANE_SKIP_IS_FAILURE}" LABELS "yaml" TIMEOUT 300)
+endfunction()
+set(MEMBRANE_FS_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
+
+# a built-in granular style, to show the harness runs granular YAMLs here
+membrane_add_yaml_test(granular-pair-gran_hertz_history.yaml test_pair_style)

@@ -1,0 +1,106 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MEMBRANE package test helpers: a LAMMPS instance driven from a test, with
+   per-atom data gathered by atom ID on every rank.  Used by all unittest/
+   physics tests (gtest).  See unittest/README.md.
+------------------------------------------------------------------------- */
+#ifndef MEMBRANE_TESTING_H
+#define MEMBRANE_TESTING_H
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "library.h"
+#include "modify.h"
+#include "output.h"
+#include "thermo.h"
+#include "update.h"
+
+#include <mpi.h>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace membrane_testing {
+
+// One LAMMPS instance on a communicator; quiet unless MEMBRANE_TEST_VERBOSE is set.
+class Lmp {
+ public:
+  explicit Lmp(MPI_Comm comm = MPI_COMM_WORLD, const std::vector<std::string> &extra = {})
+  {
+    std::vector<std::string> args = {"membrane_test", "-log", "none", "-nocite"};
+    if (!getenv("MEMBRANE_TEST_VERBOSE")) {
+      args.push_back("-screen");
+      args.push_back("none");
+    }
+    for (const auto &a : extra) args.push_back(a);
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
+    lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), comm);
+  }
+  ~Lmp() { delete lmp; }
+  Lmp(const Lmp &) = delete;
+  Lmp &operator=(const Lmp &) = delete;
+
+  // one command, or several separated by newlines
+  void cmd(const std::string &text)
+  {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) lmp->input->one(line);
+  }
+
+  // per-atom quantity (name as for lammps_gather_atoms: "x", "v", "f",
+  // "omega", "torque", "radius", ...) ordered by atom ID, on every rank
+  std::vector<double> gather(const char *name, int count)
+  {
+    auto natoms = (int) lmp->atom->natoms;
+    std::vector<double> data((size_t) natoms * count);
+    lammps_gather_atoms(lmp, name, 1, count, data.data());
+    return data;
+  }
+
+  // value of an equal-style expression, e.g. "f_plat[3]" or "c_ke/2", on every rank
+  double var(const std::string &expr)
+  {
+    cmd("variable membrane_test_tmp equal " + expr);
+    auto *p = (double *) lammps_extract_variable(lmp, "membrane_test_tmp", nullptr);
+    double v = p ? *p : 0.0;
+    lammps_free(p);
+    return v;
+  }
+
+  LAMMPS_NS::LAMMPS *lmp;
+};
+
+inline int rank(MPI_Comm comm = MPI_COMM_WORLD)
+{
+  int me;
+  MPI_Comm_rank(comm, &me);
+  return me;
+}
+inline int nranks(MPI_Comm comm = MPI_COMM_WORLD)
+{
+  int n;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
+// largest absolute difference of two equally long vectors
+inline double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b)
+{
+  if (a.size() != b.size()) return 1e300;
+  double d = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+inline double max_abs(const std::vector<double> &a)
+{
+  double d = 0.0;
+  for (double x : a) d = std::max(d, std::abs(x));
+  return d;
+}
+
+}    // namespace membrane_testing
+#endif
