@@ -57,6 +57,16 @@ else()
     BYPRODUCTS ${CMAKE_BINARY_DIR}/liblammps.so ${CMAKE_BINARY_DIR}/lmp
     COMMENT "LAMMPS + MEMBRANE (cached build, see tools/lammps-build.sh)"
     USES_TERMINAL)
+  if(MEMBRANE_ENABLE_TESTING)
+    # the same LAMMPS without MEMBRANE, to test the plugin as a user would load it
+    add_custom_target(lammps_bare ALL
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lammps-build.sh --source ${LAMMPS_SOURCE_DIR}
+              --link ${CMAKE_BINARY_DIR}/bare --kspace ${_kspace} --bare
+      COMMENT "LAMMPS without MEMBRANE for the plugin test (cached build)"
+      USES_TERMINAL)
+    add_dependencies(lammps_bare lammps_cached)   # one LAMMPS build at a time
+    set(MEMBRANE_BARE_LMP ${CMAKE_BINARY_DIR}/bare/lmp)
+  endif()
 endif()
 
 add_library(lammps SHARED IMPORTED GLOBAL)

@@ -17,7 +17,9 @@ if(NOT MEMBRANE_PACKAGE_DIR)
   message(FATAL_ERROR "MEMBRANE: set -D MEMBRANE_PACKAGE_DIR=<path to src/MEMBRANE>")
 endif()
 get_filename_component(MEMBRANE_PACKAGE_DIR "${MEMBRANE_PACKAGE_DIR}" ABSOLUTE)
-if(NOT EXISTS "${MEMBRANE_PACKAGE_DIR}/membrane_contact.h")
+# MEMBRANE_BARE: the same build without the package (an empty package dir
+# keeps every compile line equal, so ccache shares all objects)
+if(NOT MEMBRANE_BARE AND NOT EXISTS "${MEMBRANE_PACKAGE_DIR}/membrane_contact.h")
   message(FATAL_ERROR "MEMBRANE: ${MEMBRANE_PACKAGE_DIR} does not hold the MEMBRANE package")
 endif()
 
@@ -43,8 +45,12 @@ function(membrane_attach_to_lammps)
   endif()
   # plugin registration is built separately as membraneplugin.so
   list(FILTER _membrane_sources EXCLUDE REGEX "membraneplugin\\.cpp$")
-  target_sources(lammps PRIVATE ${_membrane_sources})
   target_include_directories(lammps PRIVATE ${MEMBRANE_PACKAGE_DIR})
+  if(MEMBRANE_BARE)
+    message(STATUS "MEMBRANE: bare build, the package is not compiled in")
+    return()
+  endif()
+  target_sources(lammps PRIVATE ${_membrane_sources})
 
   # installed packages list, as LAMMPS writes it, plus MEMBRANE
   set(_pkgs MEMBRANE)

@@ -6,18 +6,22 @@
 # across keys because every path in the compile lines is relative to the cache
 # (ccache base_dir) and the package sources are copied inside the keyed dir.
 #
-# usage: tools/lammps-build.sh --source LAMMPS_SRC --link DIR [--kspace ON|OFF] [--jobs N]
+# usage: tools/lammps-build.sh --source LAMMPS_SRC --link DIR [--kspace ON|OFF] [--jobs N] [--bare]
+# --bare builds the same LAMMPS without the MEMBRANE package (for testing
+# membraneplugin.so the way a user without MEMBRANE would load it); it shares
+# ccache objects with the package build because the compile lines are equal.
 # Leaves DIR/lmp, DIR/liblammps.so* and DIR/lammps-build pointing at the build.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 CACHE=${MEMBRANE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane}
-SRC="" LINK="" KSPACE=OFF JOBS=$(nproc)
+SRC="" LINK="" KSPACE=OFF JOBS=$(nproc) BARE=0
 while [ $# -gt 0 ]; do
   case $1 in
     --source) SRC=$2; shift 2 ;;
     --link) LINK=$2; shift 2 ;;
     --kspace) KSPACE=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
+    --bare) BARE=1; shift ;;
     *) echo "lammps-build: ERROR: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -34,8 +38,13 @@ OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_SHARED_LIBS=ON -D BUILD_MPI=ON -D BUI
       -D WITH_PNG=ON -D WITH_JPEG=ON -D WITH_FFMPEG=OFF -D WITH_GZIP=ON)
 if [ "$KSPACE" = ON ]; then OPTS+=(-D PKG_KSPACE=ON -D FFT=FFTW3); else OPTS+=(-D PKG_KSPACE=OFF); fi
 
-PKGFILES=$(cd "$HERE" && ls src/MEMBRANE/* cmake/membrane-in-lammps.cmake | LC_ALL=C sort)
-PKGHASH=$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
+if [ "$BARE" = 1 ]; then
+  PKGFILES=cmake/membrane-in-lammps.cmake
+  PKGHASH=bare-$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-8)
+else
+  PKGFILES=$(cd "$HERE" && ls src/MEMBRANE/* cmake/membrane-in-lammps.cmake | LC_ALL=C sort)
+  PKGHASH=$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
+fi
 LMPVER=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h" | tr -d ' ')
 OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
 KEY="lammps-${LMPVER}-${OPTHASH}-pkg${PKGHASH}"
@@ -49,13 +58,14 @@ if [ ! -f "$BDIR/.complete" ]; then
   mkdir -p "$BDIR/membrane"
   # the package and the include file live inside the keyed dir (see above)
   rm -rf "$BDIR/membrane/MEMBRANE"
-  cp -r "$HERE/src/MEMBRANE" "$BDIR/membrane/MEMBRANE"
+  if [ "$BARE" = 1 ]; then mkdir -p "$BDIR/membrane/MEMBRANE"
+  else cp -r "$HERE/src/MEMBRANE" "$BDIR/membrane/MEMBRANE"; fi
   cp "$HERE/cmake/membrane-in-lammps.cmake" "$BDIR/membrane/"
   start=$(date +%s)
   (cd "$BDIR" && cmake -S "$SRC/cmake" -B . "${OPTS[@]}" \
       -D CMAKE_CXX_COMPILER_LAUNCHER=ccache -D CMAKE_C_COMPILER_LAUNCHER=ccache \
       -D CMAKE_PROJECT_lammps_INCLUDE="$BDIR/membrane/membrane-in-lammps.cmake" \
-      -D MEMBRANE_PACKAGE_DIR="$BDIR/membrane/MEMBRANE" > cmake-configure.log 2>&1) \
+      -D MEMBRANE_PACKAGE_DIR="$BDIR/membrane/MEMBRANE" -D MEMBRANE_BARE=$BARE > cmake-configure.log 2>&1) \
     || { tail -40 "$BDIR/cmake-configure.log" >&2; echo "lammps-build: ERROR: LAMMPS configure failed ($BDIR/cmake-configure.log)" >&2; exit 1; }
   cmake --build "$BDIR" -j "$JOBS" > "$BDIR/build.log" 2>&1 \
     || { grep -E "error|Error" "$BDIR/build.log" | head -30 >&2; echo "lammps-build: ERROR: LAMMPS build failed ($BDIR/build.log)" >&2; exit 1; }
@@ -63,7 +73,8 @@ if [ ! -f "$BDIR/.complete" ]; then
   touch "$BDIR/.complete"
   echo "lammps-build: built $KEY in $(cat "$BDIR/build-seconds") s" >&2
   # keep the three newest keyed builds; ccache keeps the objects
-  ls -1dt "$CACHE"/build/lammps-* 2>/dev/null | tail -n +4 | xargs -r rm -rf
+  ls -1dt "$CACHE"/build/lammps-*-pkg[0-9a-f]* 2>/dev/null | tail -n +4 | xargs -r rm -rf
+  ls -1dt "$CACHE"/build/lammps-*-pkgbare-* 2>/dev/null | tail -n +3 | xargs -r rm -rf
 else
   echo "lammps-build: reusing $KEY" >&2
 fi

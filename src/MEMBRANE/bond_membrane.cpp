@@ -123,7 +123,8 @@ void BondMembrane::allocate()
 void BondMembrane::coeff(int narg, char **arg)
 {
   if (narg != 3)
-    error->all(FLERR, "Incorrect args for bond coefficients: bond style membrane expects 'type ks gs'");
+    error->all(FLERR,
+               "Incorrect args for bond coefficients: bond style membrane expects 'type ks gs'");
   if (!allocated) allocate();
 
   int ilo, ihi;
@@ -131,8 +132,10 @@ void BondMembrane::coeff(int narg, char **arg)
 
   const double ks_one = utils::numeric(FLERR, arg[1], false, lmp);
   const double gs_one = utils::numeric(FLERR, arg[2], false, lmp);
-  if (ks_one < 0.0) error->all(FLERR, "Bond style membrane: spring constant ks must be >= 0, got {}", ks_one);
-  if (gs_one < 0.0) error->all(FLERR, "Bond style membrane: damping constant gs must be >= 0, got {}", gs_one);
+  if (ks_one < 0.0)
+    error->all(FLERR, "Bond style membrane: spring constant ks must be >= 0, got {}", ks_one);
+  if (gs_one < 0.0)
+    error->all(FLERR, "Bond style membrane: damping constant gs must be >= 0, got {}", gs_one);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -153,7 +156,8 @@ void BondMembrane::init_style()
 {
   if (comm->ghost_velocity == 0)
     error->all(FLERR,
-               "Bond style membrane requires ghost atoms that store velocities: use 'comm_modify vel yes'");
+               "Bond style membrane requires ghost atoms that store velocities: use 'comm_modify "
+               "vel yes'");
 }
 
 /* ----------------------------------------------------------------------

@@ -32,6 +32,7 @@ class FixMembranePressure : public Fix {
   void min_setup(int) override;
   void pre_neighbor() override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   void min_post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -71,11 +72,12 @@ class FixMembranePressure : public Fix {
   char *pstr, *capstr[2];
   int pvar, capvar[2];
   int capflag;
+  int ilevel_respa;
 
   bigint nfacets;         // total number of facets in the system
   bigint nfacets_file;    // number in the data file being read
   int nmax_previous;
-  int *num_facet;         // per atom: facets this atom is part of
+  int *num_facet;    // per atom: facets this atom is part of
   tagint **facet_atom1, **facet_atom2, **facet_atom3;
 
   int nfacetlist, maxfacetlist;    // facets this proc computes
@@ -86,6 +88,7 @@ class FixMembranePressure : public Fix {
   int checked;
 
   void evaluate_variables();
+  void accumulate();
   void check_facets();
 };
 

@@ -28,6 +28,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "gran_sub_mod.h"
 #include "granular_model.h"
 #include "group.h"
@@ -36,6 +37,7 @@
 #include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
+#include "respa.h"
 #include "update.h"
 #include "variable.h"
 
@@ -47,8 +49,8 @@ using namespace Granular_NS;
 using namespace FixConst;
 using namespace MathExtra;
 
-static constexpr int NVALUES = 17;           // length of the global output vector
-static constexpr int NRESTART = 12;          // doubles in the global restart record
+static constexpr int NVALUES = 19;     // length of the global output vector
+static constexpr int NRESTART = 12;    // doubles in the global restart record
 static const char *const modename[] = {"fixed", "velocity", "force"};
 
 /* ---------------------------------------------------------------------- */
@@ -73,7 +75,7 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   zp = utils::numeric(FLERR, arg[4], false, lmp);
 
   create_attribute = 1;
-  time_integrate = 1;
+  // the fix integrates its own rigid body, not atoms: time_integrate stays 0
   restart_global = 1;
   vector_flag = 1;
   size_vector = NVALUES;
@@ -85,6 +87,7 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
 
   mode = FIXED;
   tiltflag = 0;
+  nlevels_respa = 0;
   target = 0.0;
   tvar = -1;
   mass = 0.0;
@@ -99,24 +102,7 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "granular") == 0) {
       if (have_model) error->all(FLERR, "Fix platen: granular keyword given twice");
       have_model = 1;
-      iarg = model->add_sub_model(arg, iarg + 1, narg, NORMAL);
-      while (iarg < narg) {
-        if (strcmp(arg[iarg], "damping") == 0) {
-          iarg = model->add_sub_model(arg, iarg + 1, narg, DAMPING);
-        } else if (strcmp(arg[iarg], "tangential") == 0) {
-          iarg = model->add_sub_model(arg, iarg + 1, narg, TANGENTIAL);
-        } else if (strcmp(arg[iarg], "rolling") == 0) {
-          iarg = model->add_sub_model(arg, iarg + 1, narg, ROLLING);
-        } else if (strcmp(arg[iarg], "twisting") == 0) {
-          iarg = model->add_sub_model(arg, iarg + 1, narg, TWISTING);
-        } else if (strcmp(arg[iarg], "heat") == 0) {
-          error->all(FLERR, "Fix platen does not support a heat sub-model");
-        } else if (strcmp(arg[iarg], "limit_damping") == 0) {
-          model->limit_damping = 1;
-          iarg++;
-        } else
-          break;    // a fix platen keyword
-      }
+      iarg = parse_model(model, narg, arg, iarg + 1);
     } else if (strcmp(arg[iarg], "center") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix platen center", error);
       x0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -151,10 +137,6 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   if (!have_model) error->all(FLERR, "Fix platen: missing granular keyword (the contact law)");
   if (area == 0.0 && radius > 0.0) area = MathConst::MY_PI * radius * radius;
 
-  // same default damping as fix wall/gran
-  if (!model->damping_model) model->construct_sub_model("viscoelastic", DAMPING);
-  model->init();
-
   size_history = model->size_history;
   if (model->beyond_contact) size_history += 1;    // touch flag
   use_history = restart_peratom = (size_history > 0) ? 1 : 0;
@@ -187,6 +169,38 @@ FixPlaten::~FixPlaten()
   delete model;
   delete[] tstr;
   memory->destroy(history_one);
+}
+
+/* ----------------------------------------------------------------------
+   granular sub-models from arg[iarg] (the normal model) on, as in fix
+   wall/gran's granular form, up to the first word that is not a sub-model
+   keyword; default damping viscoelastic as in fix wall/gran
+------------------------------------------------------------------------- */
+
+int FixPlaten::parse_model(GranularModel *gm, int narg, char **arg, int iarg)
+{
+  gm->contact_type = WALL;
+  iarg = gm->add_sub_model(arg, iarg, narg, NORMAL);
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damping") == 0) {
+      iarg = gm->add_sub_model(arg, iarg + 1, narg, DAMPING);
+    } else if (strcmp(arg[iarg], "tangential") == 0) {
+      iarg = gm->add_sub_model(arg, iarg + 1, narg, TANGENTIAL);
+    } else if (strcmp(arg[iarg], "rolling") == 0) {
+      iarg = gm->add_sub_model(arg, iarg + 1, narg, ROLLING);
+    } else if (strcmp(arg[iarg], "twisting") == 0) {
+      iarg = gm->add_sub_model(arg, iarg + 1, narg, TWISTING);
+    } else if (strcmp(arg[iarg], "heat") == 0) {
+      error->all(FLERR, "Fix platen does not support a heat sub-model");
+    } else if (strcmp(arg[iarg], "limit_damping") == 0) {
+      gm->limit_damping = 1;
+      iarg++;
+    } else
+      break;    // a fix platen keyword
+  }
+  if (!gm->damping_model) gm->construct_sub_model("viscoelastic", DAMPING);
+  gm->init();
+  return iarg;
 }
 
 /* ----------------------------------------------------------------------
@@ -239,6 +253,35 @@ int FixPlaten::parse_mode(int narg, char **arg)
 
 int FixPlaten::modify_param(int narg, char **arg)
 {
+  // a new contact law, e.g. friction on after the preparation: the per-atom
+  // history is kept if it has the same layout, else cleared
+  if (strcmp(arg[0], "granular") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix_modify platen granular", error);
+    auto *gm = new GranularModel(lmp);
+    int n = 0;
+    try {
+      n = parse_model(gm, narg, arg, 1);
+    } catch (...) {
+      delete gm;
+      throw;
+    }
+    int size_new = gm->size_history + (gm->beyond_contact ? 1 : 0);
+    bool same = (size_new == size_history) && (gm->beyond_contact == model->beyond_contact);
+    for (int i = 0; same && i < NSUBMODELS; i++)
+      same = (gm->sub_models[i]->name == model->sub_models[i]->name);
+    delete model;
+    model = gm;
+    if (!same) {
+      memory->destroy(history_one);
+      size_history = size_new;
+      use_history = restart_peratom = (size_history > 0) ? 1 : 0;
+      maxexchange = size_history;
+      FixPlaten::grow_arrays(atom->nmax);
+      for (int i = 0; i < atom->nlocal; i++)
+        for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+    }
+    return n;
+  }
   // a new mode may need a mass, inertia or variable: checked in init()
   return parse_mode(narg, arg);
 }
@@ -251,6 +294,9 @@ int FixPlaten::setmask()
   mask |= INITIAL_INTEGRATE;
   mask |= POST_FORCE;
   mask |= FINAL_INTEGRATE;
+  mask |= INITIAL_INTEGRATE_RESPA;
+  mask |= POST_FORCE_RESPA;
+  mask |= FINAL_INTEGRATE_RESPA;
   return mask;
 }
 
@@ -261,8 +307,10 @@ void FixPlaten::init()
   dt = update->dt;
   model->dt = dt;
 
+  // with rRESPA the platen lives on the outermost level, with the full step
+  nlevels_respa = 0;
   if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "Fix platen does not support run_style respa");
+    nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
 
   if (mode == FORCE && mass <= 0.0)
     error->all(FLERR, "Fix platen: mode force requires a mass > 0 (keyword mass)");
@@ -290,6 +338,9 @@ void FixPlaten::init()
     error->all(FLERR, "Fix platen: {} atoms in group {} are not finite-size spheres (radius 0)",
                allbad, group->names[igroup]);
 
+  if (area == 0.0 && comm->me == 0)
+    error->warning(FLERR, "Fix platen {}: no area or radius given, stress output is 0", id);
+
   // history indices, as in fix wall/gran
   int next_index = model->beyond_contact ? 1 : 0;
   for (int i = 0; i < NSUBMODELS; i++) {
@@ -316,7 +367,31 @@ void FixPlaten::setup(int vflag)
   if (mode == FIXED) vz = 0.0;
   if (mode == VELOCITY) vz = eval_target();
   if (mode == FIXED || !tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
-  post_force(vflag);
+  if (nlevels_respa == 0) {
+    post_force(vflag);
+  } else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(nlevels_respa - 1);
+    post_force(vflag);
+    respa->copy_f_flevel(nlevels_respa - 1);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlaten::initial_integrate_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == nlevels_respa - 1) initial_integrate(vflag);
+}
+
+void FixPlaten::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == nlevels_respa - 1) post_force(vflag);
+}
+
+void FixPlaten::final_integrate_respa(int ilevel, int /*iloop*/)
+{
+  if (ilevel == nlevels_respa - 1) final_integrate();
 }
 
 /* ----------------------------------------------------------------------
@@ -326,7 +401,8 @@ void FixPlaten::setup(int vflag)
 
 void FixPlaten::kick()
 {
-  const double dth = 0.5 * dt;
+  // force * time / mass -> velocity, as in fix nve/sphere (1 in si and lj)
+  const double dth = 0.5 * dt * force->ftm2v;
   if (mode == FORCE) vz += dth * (fplaten[2] + fapplied) / mass;
   if (tiltflag) {
     omega[0] += dth * tplaten[0] / inertia;
@@ -405,19 +481,31 @@ void FixPlaten::post_force(int /*vflag*/)
   model->vj = vwall;
   model->omegaj = omega;
 
+  // the scan over all atoms is the cost of this fix: raw contiguous arrays,
+  // the plane distance first, everything else only for atoms near the plane
+  const double *xx = (nlocal > 0) ? &x[0][0] : nullptr;
+  const double n0 = normal[0], n1 = normal[1], n2 = normal[2];
+  const int full_clear = update->setupflag;
+
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+    const double d = (xx[3 * i] - x0) * n0 + (xx[3 * i + 1] - y0) * n1 + (xx[3 * i + 2] - zp) * n2;
+    const double ri = radius[i];
 
-    sub3(x[i], pivot, rel);
-    const double d = dot3(rel, normal);    // distance of the centre from the plane
-
-    // far from the plane (or through it): no contact, history cleared
-    if (d <= 0.0 || (!beyond && d >= radius[i])) {
+    // far from the plane (or through it): no contact, history cleared.  An
+    // atom leaves a contact at d = r, so a history can only be non-zero for
+    // d < 2r (all atoms are checked at setup); read before write
+    if (d <= 0.0 || (!beyond && d >= ri)) {
+      if (!(mask[i] & groupbit)) continue;
       if (d <= 0.0) sums[7] += 1.0;
-      if (use_history)
-        for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+      if (use_history && (full_clear || d < 2.0 * ri)) {
+        double *h = history_one[i];
+        for (int m = 0; m < size_history; m++)
+          if (h[m] != 0.0) h[m] = 0.0;
+      }
       continue;
     }
+    if (!(mask[i] & groupbit)) continue;
+    sub3(x[i], pivot, rel);
 
     scale3(d, normal, model->dx);
     model->radi = radius[i];
@@ -481,9 +569,10 @@ void FixPlaten::reset_dt()
    global output:
     1 z of the pivot, 2 vz, 3-4 tilt angles about x and y (radians),
     5-7 contact force on the platen, 8 its compressive normal component
-    -F.n, 9 stress = (8)/area, 10 number of contacts, 11-12 omega_x,y,
-    13-14 contact torque about the pivot (x,y), 15-17 the platen's axis
-    (unit normal pointing up, +z when untilted)
+    -F.n, 9 stress = (8)/area, 10 number of contacts, 11-13 angular
+    velocity (13 is always 0), 14-16 contact torque about the pivot (16 is
+    taken by the constraint), 17-19 the platen's axis (unit normal pointing
+    up, +z when untilted)
 ------------------------------------------------------------------------- */
 
 double FixPlaten::compute_vector(int n)
@@ -510,15 +599,17 @@ double FixPlaten::compute_vector(int n)
       return ncontact;
     case 10:
     case 11:
-      return omega[n - 10];
     case 12:
+      return omega[n - 10];
     case 13:
-      return tplaten[n - 12];
     case 14:
-      return ux;
     case 15:
-      return uy;
+      return tplaten[n - 13];
     case 16:
+      return ux;
+    case 17:
+      return uy;
+    case 18:
       return uz;
     default:
       return 0.0;
@@ -644,8 +735,10 @@ void FixPlaten::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < size_history; k++) history_one[nlocal][k] = extra[nlocal][m++];
+  // a record of another contact law (different history layout): start empty
+  const int n = static_cast<int>(extra[nlocal][m++]) - 1;
+  for (int k = 0; k < size_history; k++)
+    history_one[nlocal][k] = (n == size_history) ? extra[nlocal][m++] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

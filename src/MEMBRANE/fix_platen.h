@@ -38,6 +38,9 @@ class FixPlaten : public Fix {
   void initial_integrate(int) override;
   void post_force(int) override;
   void final_integrate() override;
+  void initial_integrate_respa(int, int, int) override;
+  void post_force_respa(int, int, int) override;
+  void final_integrate_respa(int, int) override;
   void reset_dt() override;
   int modify_param(int, char **) override;
   double compute_vector(int) override;
@@ -68,6 +71,7 @@ class FixPlaten : public Fix {
   double inertia;    // tilting moment of inertia I about horizontal axes
   double area;       // area for the stress output
   double dt;
+  int nlevels_respa;
 
   // prescribed value (vz in VELOCITY, Fz in FORCE) as number or variable
   double target;
@@ -89,6 +93,7 @@ class FixPlaten : public Fix {
   double **history_one;
 
   int parse_mode(int, char **);
+  int parse_model(class Granular_NS::GranularModel *, int, char **, int);
   void kick();
   void drift();
   double eval_target();

@@ -35,13 +35,11 @@ using namespace LAMMPS_NS;
 using MembraneContact::Coeffs;
 
 static const char cite_membrane[] =
-    "MEMBRANE package contact law: doi:10.1201/9781439833582.ch24\n\n"
+    "MEMBRANE package contact law (Fazekas, Toeroek, Kertesz, Wolf):\n\n"
     "@InProceedings{Fazekas05,\n"
     " author = {S. Fazekas and J. T\\\"or\\\"ok and J. Kert\\'esz and D. E. Wolf},\n"
     " title = {Computer simulation of three dimensional shearing of granular materials:\n"
-    "          formation of shear bands},\n"
-    " booktitle = {Powders and Grains 2005},\n"
-    " year = 2005, pages = {223--226}\n}\n\n";
+    "          formation of shear bands}\n}\n\n";
 
 /* ---------------------------------------------------------------------- */
 

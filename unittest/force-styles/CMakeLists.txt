@@ -14,15 +14,37 @@ foreach(tester test_pair_style test_bond_style test_fix_timestep)
   target_link_libraries(${tester} PRIVATE style_tests lammps)
 endforeach()
 
+# membrane_add_yaml_test(<yaml> <tester> CASES <case> ...): runs the named
+# gtest cases of the tester (e.g. plain omp single extract) on the YAML; the
+# cases for packages we do not build (kokkos_omp, gpu, intel, opt) are left
+# out by name, so any SKIPPED among the named ones fails the test.
 function(membrane_add_yaml_test yaml tester)
+  cmake_parse_arguments(Y "" "" "CASES" ${ARGN})
+  if(NOT Y_CASES)
+    message(FATAL_ERROR "membrane_add_yaml_test(${yaml}): name the CASES to run")
+  endif()
+  if(tester STREQUAL "test_pair_style")
+    set(_suite PairStyle)
+  elseif(tester STREQUAL "test_bond_style")
+    set(_suite BondStyle)
+  else()
+    set(_suite FixTimestep)
+  endif()
+  set(_filter "")
+  foreach(c ${Y_CASES})
+    list(APPEND _filter "${_suite}.${c}")
+  endforeach()
+  string(REPLACE ";" ":" _filter "${_filter}")
   get_filename_component(_n ${yaml} NAME_WE)
   set(tname YAML:${_n})
-  add_test(NAME ${tname} COMMAND ${tester} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/${yaml}
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME ${tname} COMMAND ${tester} ${MEMBRANE_FS_SOURCE_DIR}/${yaml} --gtest_filter=${_filter}
+    WORKING_DIRECTORY ${MEMBRANE_FS_BINARY_DIR})
   set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "${MEMBRANE_SKIP_IS_FAILURE}" LABELS "yaml" TIMEOUT 300)
 endfunction()
-set(MEMBRANE_FS_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
+set(MEMBRANE_FS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+set(MEMBRANE_FS_BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
 
 # a built-in granular style, to show the harness runs granular YAMLs here
-membrane_add_yaml_test(granular-pair-gran_hertz_history.yaml test_pair_style)
+# (single() is tested with atom_style full by the harness: not for granular)
+membrane_add_yaml_test(granular-pair-gran_hertz_history.yaml test_pair_style CASES plain omp extract)

@@ -1,0 +1,74 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   membraneplugin.so: registers the MEMBRANE styles that a plugin can carry
+   with a LAMMPS binary built with the PLUGIN and GRANULAR packages but
+   without MEMBRANE (`plugin load membraneplugin.so`).  It is only this
+   registration table over the package's own sources (plugin_sources.cmake).
+   Not in the plugin: the granular sub-models "fazekas" (LAMMPS has no plugin
+   type for them) and the OpenMP variants (they need the OPENMP package).
+   Contributing author: MEMBRANE developers
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "bond_membrane.h"
+#include "fix_membrane_pressure.h"
+#include "fix_platen.h"
+#include "pair_gran_fazekas_history.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+template <class T> void *create_style(void *lmp)
+{
+  return (void *) new T((LAMMPS *) lmp);
+}
+template <class T> void *create_fix(void *lmp, int narg, char **arg)
+{
+  return (void *) new T((LAMMPS *) lmp, narg, arg);
+}
+
+struct Entry {
+  const char *style, *name, *info;
+  lammpsplugin_factory1 *v1;
+  lammpsplugin_factory2 *v2;
+};
+
+const Entry entries[] = {
+    {"pair", "gran/fazekas/history", "MEMBRANE contact law pair style",
+     &create_style<PairGranFazekasHistory>, nullptr},
+    {"bond", "membrane", "MEMBRANE zero-rest-length damped spring",
+     &create_style<BondMembrane>, nullptr},
+    {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
+     &create_fix<FixMembranePressure>},
+    {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_fix<FixPlaten>},
+};
+}    // namespace
+
+extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
+                                                                         void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  for (const auto &e : entries) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = e.style;
+    plugin.name = e.name;
+    plugin.info = e.info;
+    plugin.author = "MEMBRANE developers";
+    if (e.v2)
+      plugin.creator.v2 = e.v2;
+    else
+      plugin.creator.v1 = e.v1;
+    plugin.handle = handle;
+    (*register_plugin)(&plugin, lmp);
+  }
+}

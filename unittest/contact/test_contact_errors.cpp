@@ -1,0 +1,85 @@
+// Bad input to the contact-law styles ends in a LAMMPS ERROR naming the
+// command and the problem.
+#include "membrane_testing.h"
+
+#include "exceptions.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+using membrane_testing::Lmp;
+
+namespace {
+const char *BASE = "units si\natom_style sphere\nboundary f f f\n"
+                   "region box block 0 0.01 0 0.01 0 0.01\ncreate_box 2 box\n"
+                   "create_atoms 1 single 0.005 0.005 0.005\n";
+
+// the last command of text must fail with a message matching re
+void expect_error(const std::string &setup, const std::string &bad, const std::string &re)
+{
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(setup);
+  try {
+    l.cmd(bad);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(re)))
+        << "message: " << e.what() << "\nexpected: " << re;
+    return;
+  }
+  ADD_FAILURE() << "no error for: " << bad;
+}
+}    // namespace
+
+TEST(ContactErrors, PairCoeffs)
+{
+  const std::string p = std::string(BASE) + "pair_style gran/fazekas/history\n";
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 1", "Pair coeff for gran/fazekas/history: expected");
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 1 0.5 7", "Pair coeff for gran/fazekas/history: expected");
+  expect_error(p, "pair_coeff * * -1e6 1 1e4 1 0.5", "kn must be > 0");
+  expect_error(p, "pair_coeff * * 1e6 -1 1e4 1 0.5", "gn must be >= 0");
+  expect_error(p, "pair_coeff * * 1e6 1 0 1 0.5", "kt must be > 0");
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 -1 0.5", "gt must be >= 0");
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 1 -0.1", "mu must be >= 0");
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 1 abc", "Expected floating point");
+  expect_error(p, "pair_coeff 1 3 1e6 1 1e4 1 0.5", "Numeric index 3 is out of bounds");
+}
+
+TEST(ContactErrors, PairStyleSettings)
+{
+  expect_error(BASE, "pair_style gran/fazekas/history tdamp maybe",
+               "gran/fazekas/history: unknown tdamp value maybe");
+  expect_error(BASE, "pair_style gran/fazekas/history foo", "gran/fazekas/history: unknown keyword foo");
+  expect_error(BASE, "pair_style gran/fazekas/history tdamp", "Illegal pair_style gran/fazekas/history tdamp");
+}
+
+TEST(ContactErrors, Initialisation)
+{
+  const std::string ok = "pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5\n";
+  // ghost velocities missing
+  expect_error(std::string(BASE) + ok, "run 0", "comm_modify vel yes");
+  // a type pair without coefficients
+  expect_error(std::string(BASE) + "comm_modify vel yes\npair_style gran/fazekas/history\n"
+               "pair_coeff 1 1 1e6 1 1e4 1 0.5\npair_coeff 2 2 1e6 1 1e4 1 0.5\n",
+               "run 0", "coefficients for types 1 2 are not set");
+  // atom style without radius/omega
+  expect_error("units si\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+               "create_atoms 1 single 0.5 0.5 0.5\nmass 1 1\ncomm_modify vel yes\n" + ok,
+               "run 0", "requires atom attributes radius, rmass and omega");
+}
+
+TEST(ContactErrors, SubModels)
+{
+  const std::string p = std::string(BASE) + "pair_style granular\n";
+  expect_error(p, "pair_coeff * * fazekas -1 1 damping fazekas tangential fazekas 1e4 1 0.5",
+               "normal model fazekas: kn must be > 0");
+  expect_error(p, "pair_coeff * * fazekas 1e6 -1 damping fazekas tangential fazekas 1e4 1 0.5",
+               "normal model fazekas: kn must be > 0 and gn >= 0");
+  expect_error(p, "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas 1e4 1 -0.5",
+               "tangential model fazekas: kt must be > 0, gt >= 0 and mu >= 0");
+  expect_error(p, "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas/literal 1e4 -1 0.5",
+               "tangential model fazekas/literal");
+  expect_error(p, "pair_coeff * * hertz 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5",
+               "damping model fazekas requires normal model fazekas, not hertz");
+}

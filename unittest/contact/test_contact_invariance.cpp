@@ -1,0 +1,158 @@
+// Invariance of the contact law's styles: 1 vs N MPI ranks (run this test
+// under mpirun -n 2 and 4: rank 0 computes the serial reference on
+// MPI_COMM_SELF), newton on vs off, restart vs continuous run, for the pair
+// style, its /omp variant and pair granular with the fazekas sub-models,
+// with fix wall/gran (sub-models, per-atom history) as the walls.
+#include "membrane_testing.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using membrane_testing::Lmp;
+
+namespace {
+const int NSTEP = 400;
+
+std::string pair_lines(const std::string &style)
+{
+  if (style == "granular")
+    return "pair_style granular\npair_coeff * * fazekas 1e6 1 damping fazekas tangential "
+           "fazekas 1e4 1 0.5";
+  return "pair_style " + style + "\npair_coeff * * 1e6 1 1e4 1 0.5";
+}
+
+// a dense block of 6x6x6 overlapping grains that expands against granular walls
+void setup(Lmp &l, const std::string &style, const std::string &newton, const std::string &procs)
+{
+  // the /omp style on two threads: per-thread force arrays are reduced
+  if (style.find("/omp") != std::string::npos) l.cmd("package omp 2");
+  l.cmd("units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+        "comm_modify vel yes\nnewton " + newton + "\nprocessors " + procs + "\n"
+        "region box block 0 0.0066 0 0.0066 0 0.0066\ncreate_box 1 box\n"
+        "lattice sc 0.00089\nregion blk block 0.5 6.5 0.5 6.5 0.5 6.5\n"
+        "create_atoms 1 region blk\nreset_atoms id sort yes\nset type 1 diameter 0.9e-3\nset type 1 density 7500\n"
+        "velocity all create 1e-12 4711 loop geom\nvelocity all set 0.01 -0.02 0.03 sum yes\n"
+        "set type 1 omega 30 -20 10\n" + pair_lines(style) + "\n"
+        "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+        "1e4 1 0.5 zplane 0 0.0066\n"
+        "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+        "1e4 1 0.5 xplane 0 0.0066\n"
+        "fix nve all nve/sphere\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
+        "timestep 1e-6\nthermo 100");
+}
+
+std::vector<std::vector<double>> state(Lmp &l)
+{
+  return {l.gather("x", 3), l.gather("v", 3), l.gather("omega", 3)};
+}
+
+// relative difference of all state vectors, scaled by each one's magnitude of change
+double state_diff(const std::vector<std::vector<double>> &a,
+                  const std::vector<std::vector<double>> &b)
+{
+  double worst = 0.0;
+  for (size_t q = 0; q < a.size(); q++) {
+    const double scale = membrane_testing::max_abs(a[q]);
+    const double d = membrane_testing::max_abs_diff(a[q], b[q]) / scale;
+    if (getenv("MEMBRANE_TEST_VERBOSE"))
+      fprintf(stderr, "q %zu size %zu %zu diff %g a0 %g b0 %g\n", q, a[q].size(), b[q].size(), d,
+              a[q][0], b[q][0]);
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+std::vector<std::vector<double>> serial_reference(const std::string &style)
+{
+  std::vector<std::vector<double>> ref;
+  if (membrane_testing::rank() == 0) {
+    Lmp l(MPI_COMM_SELF);
+    setup(l, style, "on", "1 1 1");
+    l.cmd("run " + std::to_string(NSTEP) + " post no");
+    ref = state(l);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return ref;
+}
+
+// round-off: the forces are summed in another order on other decompositions;
+// over 400 steps the differences stay near 1e-13 relative
+const double TOL = 1e-10;
+}    // namespace
+
+class Invariance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Invariance, RanksAndNewton)
+{
+  const std::string style = GetParam();
+  auto ref = serial_reference(style);
+  for (std::string newton : {"on", "off"}) {
+    Lmp l(MPI_COMM_WORLD);
+    setup(l, style, newton, "* * *");
+    l.cmd("run " + std::to_string(NSTEP) + " post no");
+    auto got = state(l);
+    // the block is in contact with itself and the walls throughout
+    double diff = 0.0;
+    if (membrane_testing::rank() == 0) diff = state_diff(ref, got);
+    MPI_Bcast(&diff, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    EXPECT_LT(diff, TOL) << style << " newton " << newton << " on "
+                         << membrane_testing::nranks() << " ranks";
+  }
+}
+
+TEST_P(Invariance, RestartEqualsContinuousRun)
+{
+  const std::string style = GetParam();
+  const std::string file = "contact_invariance_" + std::to_string(membrane_testing::nranks()) +
+      "_" + std::to_string(std::hash<std::string>{}(style) % 100000) + ".restart";
+  std::vector<std::vector<double>> cont;
+  {
+    Lmp l(MPI_COMM_WORLD);
+    setup(l, style, "on", "* * *");
+    // the restart file is written from inside the run (restart command): the
+    // write_restart command would re-exchange atoms between runs, which on
+    // several ranks reorders ghosts under FixNeighHistory's stored pair
+    // history (LAMMPS 4Feb2025) and perturbs this reference run itself.
+    // Both runs have a setup at step NSTEP/2, as LAMMPS restarts are exact
+    // with respect to a run split at the same step.
+    l.cmd("restart " + std::to_string(NSTEP / 2) + " " + file);
+    l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
+    l.cmd("restart 0");
+    l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
+    cont = state(l);
+  }
+  Lmp l(MPI_COMM_WORLD);
+  if (style.find("/omp") != std::string::npos) l.cmd("package omp 2");
+  // the restart command appends the timestep to a file name without '*'
+  l.cmd("read_restart " + file + "." + std::to_string(NSTEP / 2));
+  // pair style and coefficients come from the restart; fixes are re-specified
+  // with the same IDs, so fix wall/gran finds its per-atom history
+  l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
+        "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+        "1e4 1 0.5 zplane 0 0.0066\n"
+        "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+        "1e4 1 0.5 xplane 0 0.0066\n"
+        "fix nve all nve/sphere\ntimestep 1e-6");
+  l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
+  auto rest = state(l);
+  double diff = 0.0;
+  if (membrane_testing::rank() == 0) {
+    diff = state_diff(cont, rest);
+    std::remove((file + "." + std::to_string(NSTEP / 2)).c_str());
+  }
+  MPI_Bcast(&diff, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  EXPECT_LT(diff, TOL) << style;
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
+                         ::testing::Values("gran/fazekas/history", "gran/fazekas/history/omp",
+                                           "granular"),
+                         [](const ::testing::TestParamInfo<std::string> &info) {
+                           std::string n = info.param;
+                           for (auto &c : n)
+                             if (c == '/') c = '_';
+                           return n;
+                         });

@@ -1,0 +1,165 @@
+// MEMBRANE: clear ERRORs of bond style membrane and fix membrane/pressure
+#include "membrane_geometry.h"
+
+#include "exceptions.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+
+using namespace membrane_testing;
+using namespace membrane_geometry;
+
+namespace {
+
+// one triangle plus a spare atom
+Mesh triangle()
+{
+  Mesh m;
+  m.x = {{0, 0, 0}, {5e-4, 0, 0}, {0, 5e-4, 0}, {5e-4, 5e-4, 0}};
+  m.bonds = {{1, 2}, {2, 3}, {3, 1}};
+  m.facets = {{1, 2, 3}};
+  return m;
+}
+
+const std::string BOX = "-2e-3 2e-3 -2e-3 2e-3 -2e-3 2e-3";
+const std::array<double, 6> DBOX = {-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3};
+
+// run the commands; the last one must throw with a message matching re
+void expect_error(Lmp &l, const std::vector<std::string> &lines, const std::string &re)
+{
+  for (size_t i = 0; i + 1 < lines.size(); ++i) l.cmd(lines[i]);
+  try {
+    l.lmp->input->one(lines.back());
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(re)))
+        << "message: " << e.what() << "\nexpected: " << re;
+    return;
+  }
+  ADD_FAILURE() << "no error from: " << lines.back();
+}
+
+std::vector<std::string> lines_of(const std::string &text)
+{
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) v.push_back(line);
+  return v;
+}
+
+}    // namespace
+
+TEST(MembraneErrors, FacetNamesMissingAtom)
+{
+  Mesh m = triangle();
+  m.facets.push_back({2, 4, 99});
+  write_data(path("err-missing.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  auto v = lines_of(scene(BOX, path("err-missing.data"), "500.0"));
+  // stop at read_data
+  while (v.back().rfind("read_data", 0) != 0) v.pop_back();
+  expect_error(
+      l, v,
+      "Fix membrane/pressure: facet 2 4 99 in Facets section names an atom that does not exist");
+}
+
+TEST(MembraneErrors, FacetWithRepeatedAtom)
+{
+  Mesh m = triangle();
+  m.facets.push_back({2, 4, 2});
+  write_data(path("err-repeat.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  auto v = lines_of(scene(BOX, path("err-repeat.data"), "500.0"));
+  while (v.back().rfind("read_data", 0) != 0) v.pop_back();
+  expect_error(l, v, "degenerate facet 2 4 2 in Facets section \\(repeated atom\\)");
+}
+
+TEST(MembraneErrors, ZeroAreaFacet)
+{
+  Mesh m = triangle();
+  m.x[3] = {1e-3 - 1e-12, 0, 0};    // collinear with atoms 1 and 2
+  m.facets.push_back({1, 2, 4});
+  write_data(path("err-flat.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(BOX, path("err-flat.data"), "500.0"));
+  expect_error(l, {"run 0"}, "Fix membrane/pressure press: 1 degenerate facets \\(zero area");
+}
+
+TEST(MembraneErrors, WrongAtomStyle)
+{
+  Lmp l(MPI_COMM_SELF);
+  expect_error(l,
+               {"units si", "atom_style sphere", "region box block " + BOX, "create_box 1 box",
+                "fix press all membrane/pressure 500.0"},
+               "Fix membrane/pressure requires atom IDs and an atom map");
+  Lmp l2(MPI_COMM_SELF);
+  expect_error(l2,
+               {"units si", "atom_style sphere", "region box block " + BOX, "create_box 1 box",
+                "bond_style membrane"},
+               "[Bb]ond_style command when no bonds allowed");
+}
+
+TEST(MembraneErrors, PressureFixWithoutTopology)
+{
+  Mesh m = triangle();
+  m.facets.clear();
+  write_data(path("err-nofacets.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  std::string s = scene(BOX, path("err-nofacets.data"), "");
+  l.cmd(s);
+  expect_error(l, {"fix press all membrane/pressure 500.0", "run 0"},
+               "Fix membrane/pressure press has no facets \\(pressure fix without its topology\\)");
+}
+
+TEST(MembraneErrors, BondStyleNeedsGhostVelocities)
+{
+  Mesh m = triangle();
+  write_data(path("err-vel.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(BOX, path("err-vel.data"), "500.0"));
+  expect_error(l, {"comm_modify vel no", "run 0"},
+               "Bond style membrane requires ghost atoms that store velocities: use "
+               "'comm_modify vel yes'");
+}
+
+TEST(MembraneErrors, NegativeCoefficients)
+{
+  Mesh m = triangle();
+  write_data(path("err-coeff.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(BOX, path("err-coeff.data"), "500.0"));
+  expect_error(l, {"bond_coeff 1 -0.5 1e-3"},
+               "Bond style membrane: spring constant ks must be >= 0");
+  expect_error(l, {"bond_coeff 1 0.5 -1e-3"},
+               "Bond style membrane: damping constant gs must be >= 0");
+  expect_error(l, {"bond_coeff 1 0.5"}, "bond style membrane expects 'type ks gs'");
+}
+
+TEST(MembraneErrors, PressureVariableMustBeEqualStyle)
+{
+  Mesh m = triangle();
+  write_data(path("err-var.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd("variable pa atom x*1e5");
+  l.cmd(scene(BOX, path("err-var.data"), "v_pa"));
+  expect_error(l, {"run 0"},
+               "Variable pa for fix membrane/pressure pressure must be an equal-style variable");
+  Lmp l2(MPI_COMM_SELF);
+  l2.cmd(scene(BOX, path("err-var.data"), "v_nope"));
+  expect_error(l2, {"run 0"}, "Variable nope for fix membrane/pressure pressure does not exist");
+}
+
+TEST(MembraneErrors, BadKeywordAndCaps)
+{
+  Mesh m = triangle();
+  write_data(path("err-kw.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd("units si\natom_style hybrid sphere bond\nregion box block " + BOX +
+        "\ncreate_box 1 box bond/types 1");
+  expect_error(l, {"fix press all membrane/pressure 500.0 bogus"},
+               "Unknown fix membrane/pressure keyword: bogus");
+  expect_error(l, {"fix press all membrane/pressure 500.0 caps 1.0 0.0"},
+               "caps: zlo 1 must be below zhi 0");
+}
