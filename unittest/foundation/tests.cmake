@@ -20,3 +20,9 @@ if(TARGET membraneplugin AND MEMBRANE_BARE_LMP)
     COMMAND ${_fdir}/check_plugin.sh ${MEMBRANE_BARE_LMP} $<TARGET_FILE:membraneplugin> ${_fdir}
     WORKING_DIRECTORY ${_fdir})
 endif()
+
+# the GNU make route: make yes-membrane with and without GRANULAR
+add_test(NAME foundation_make_yes_membrane
+  COMMAND ${_fdir}/check_make_install.sh ${LAMMPS_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/MEMBRANE)
+set_tests_properties(foundation_make_yes_membrane PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "ok: make yes-membrane" FAIL_REGULAR_EXPRESSION "FAIL:")
