@@ -383,3 +383,37 @@ TEST(ContactPhysics, StableDashpotAtTheMembraneDoesNotReverse)
     }
   }
 }
+
+TEST(ContactPhysics, SingleForComputePairLocal)
+{
+  // compute pair/local calls single(): the stored contact's normal force,
+  // tangential force and overlap, without updating the history
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(law_pair("1e6 0 1e4 0 0.5", "pair")));
+  const double delta0 = 2e-6;
+  l.cmd("create_atoms 1 single 0 0 " + num(R - delta0) + " units box");
+  l.cmd("create_atoms 1 single 0 0 " + num(-R) + " units box");
+  l.cmd("set type 1 diameter " + num(D) + "\nset type 1 density " + num(RHO));
+  l.cmd("compute pl all pair/local force p1 p2 p3 p4 p5 p6");
+  l.cmd("compute fsum all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] c_pl[7] "
+        "inputs local");
+  l.cmd("thermo_style custom step c_fsum[1] c_fsum[2] c_fsum[7]\ntimestep 1e-6\nrun 0 post no");
+  for (int k = 0; k < 7; k++) {
+    vof(l, 1)[0] = 1e-3;
+    l.cmd("run 1 pre no post no");
+  }
+  const double fn = KN * std::pow(delta0, 1.5);
+  const double ft = -KT * 7 * 1e-3 * 1e-6;
+  ASSERT_NEAR(fof(l, 1)[0], ft, 1e-12 * fn);
+  // evaluate twice: single() must not change the history
+  for (int rep = 0; rep < 2; rep++) {
+    EXPECT_NEAR(l.var("c_fsum[1]"), fn, 1e-12 * fn);                  // force = F_n
+    // F_t,x on atom i of the pair (the neighbor list decides which is i)
+    EXPECT_NEAR(std::abs(l.var("c_fsum[2]")), std::abs(ft), 1e-12 * fn);
+    EXPECT_NEAR(std::abs(l.var("c_fsum[3]")), 0.0, 1e-15 * fn);       // F_t,y
+    EXPECT_NEAR(l.var("c_fsum[5]"), std::abs(ft), 1e-12 * fn);        // |F_t|
+    EXPECT_NEAR(l.var("c_fsum[6]"), fn, 1e-12 * fn);                  // F_n
+    EXPECT_NEAR(l.var("c_fsum[7]"), delta0, 1e-12 * delta0);          // overlap
+  }
+  EXPECT_NEAR(fof(l, 1)[0], ft, 1e-12 * fn);
+}
