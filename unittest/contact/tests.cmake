@@ -9,3 +9,12 @@ membrane_add_yaml_test(granular-pair-gran_fazekas_history.yaml test_pair_style C
 membrane_add_yaml_test(granular-pair-gran_fazekas_history_literal.yaml test_pair_style CASES plain omp extract)
 # pair granular has no /omp variant
 membrane_add_yaml_test(granular-pair-granular_fazekas.yaml test_pair_style CASES plain extract)
+# the example runs as shipped (serial and 2 ranks) and gives the model sheet's
+# ~61-step Hertz collision at 0.8 m/s
+foreach(np 1 2)
+  membrane_add_lmp_test(contact_example_collision_np${np}
+    COMMAND ${MPIEXEC_BIN} -n ${np} ${LMP} -in in.collision -log none -echo none
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/contact
+    PASS_REGEX "head-on at 0.8 m/s: contact 61 steps of 1e-06 s, restitution 0.94"
+    FAIL_REGEX "ERROR|nan" LABELS contact)
+endforeach()
