@@ -15,6 +15,6 @@ foreach(np 1 2)
   membrane_add_lmp_test(contact_example_collision_np${np}
     COMMAND ${MPIEXEC_BIN} -n ${np} ${LMP} -in in.collision -log none -echo none
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/contact
-    PASS_REGEX "head-on at 0.8 m/s: contact 61 steps of 1e-06 s, restitution 0.94"
+    PASS_REGEX "head-on at 0.8 m/s: contact 61 steps of 1e-6 s, restitution 0.94"
     FAIL_REGEX "ERROR|nan" LABELS contact)
 endforeach()
