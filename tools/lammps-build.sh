@@ -40,14 +40,16 @@ if [ "$KSPACE" = ON ]; then OPTS+=(-D PKG_KSPACE=ON -D FFT=FFTW3); else OPTS+=(-
 
 if [ "$BARE" = 1 ]; then
   PKGFILES=cmake/membrane-in-lammps.cmake
-  PKGHASH=bare-$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-8)
+  PKGHASH=bare-$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
 else
-  PKGFILES=$(cd "$HERE" && ls src/MEMBRANE/* cmake/membrane-in-lammps.cmake | LC_ALL=C sort)
-  PKGHASH=$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
+  # only the sources that go into liblammps (not the plugin, Install.sh, docs)
+  PKGFILES=$(cd "$HERE" && ls src/MEMBRANE/*.cpp src/MEMBRANE/*.h cmake/membrane-in-lammps.cmake \
+             | grep -v membraneplugin | LC_ALL=C sort)
+  PKGHASH=pkg-$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
 fi
 LMPVER=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h" | tr -d ' ')
 OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
-KEY="lammps-${LMPVER}-${OPTHASH}-pkg${PKGHASH}"
+KEY="lammps-${LMPVER}-${OPTHASH}-${PKGHASH}"
 BDIR=$CACHE/build/$KEY
 
 export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=$CACHE CCACHE_NOHASHDIR=1
@@ -59,7 +61,8 @@ if [ ! -f "$BDIR/.complete" ]; then
   # the package and the include file live inside the keyed dir (see above)
   rm -rf "$BDIR/membrane/MEMBRANE"
   if [ "$BARE" = 1 ]; then mkdir -p "$BDIR/membrane/MEMBRANE"
-  else cp -r "$HERE/src/MEMBRANE" "$BDIR/membrane/MEMBRANE"; fi
+  else mkdir -p "$BDIR/membrane/MEMBRANE"
+    (cd "$HERE" && cp $(echo "$PKGFILES" | grep '^src/MEMBRANE/') "$BDIR/membrane/MEMBRANE/"); fi
   cp "$HERE/cmake/membrane-in-lammps.cmake" "$BDIR/membrane/"
   start=$(date +%s)
   (cd "$BDIR" && cmake -S "$SRC/cmake" -B . "${OPTS[@]}" \
@@ -73,8 +76,8 @@ if [ ! -f "$BDIR/.complete" ]; then
   touch "$BDIR/.complete"
   echo "lammps-build: built $KEY in $(cat "$BDIR/build-seconds") s" >&2
   # keep the three newest keyed builds; ccache keeps the objects
-  ls -1dt "$CACHE"/build/lammps-*-pkg[0-9a-f]* 2>/dev/null | tail -n +4 | xargs -r rm -rf
-  ls -1dt "$CACHE"/build/lammps-*-pkgbare-* 2>/dev/null | tail -n +3 | xargs -r rm -rf
+  ls -1dt "$CACHE"/build/lammps-*-pkg-* 2>/dev/null | tail -n +4 | xargs -r rm -rf
+  ls -1dt "$CACHE"/build/lammps-*-bare-* 2>/dev/null | tail -n +3 | xargs -r rm -rf
 else
   echo "lammps-build: reusing $KEY" >&2
 fi

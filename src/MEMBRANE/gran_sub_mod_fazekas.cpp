@@ -91,9 +91,11 @@ void GranSubModTangentialFazekas::coeffs_to_local()
 
 void GranSubModTangentialFazekas::calculate_forces()
 {
-  const double gteff = MembraneContact::tangential_damping(damp, gm->meff, gm->dt, damping_mode);
-  MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr, gm->dt,
-                                    gm->history_update, &gm->history[history_index], gm->fs);
+  double *h = &gm->history[history_index];
+  const double gteff =
+      MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, [&]() { return gm->meff; });
+  MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr,
+                                    gm->dt, gm->history_update, h, gm->fs);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -46,8 +46,13 @@ namespace MembraneContact {
     double kn, gn, kt, gt, mu;
   };
 
-  // number of per-contact history values (the 3d tangential displacement)
-  static constexpr int NHISTORY = 3;
+  // per-contact history: the 3d tangential displacement xi, then the stable
+  // dashpot's coefficient cached when the contact forms (masses and
+  // coefficients are constant over a contact's life; the exponential is the
+  // most expensive part of the law) and the gt*dt it was computed for, so a
+  // change of gt or dt between runs recomputes it.  The cache is read with
+  // fabs(): LAMMPS stores the partner's copy of a pair history negated.
+  static constexpr int NHISTORY = 5;
 
   /* normal force magnitude; delta > 0 overlap, vn = v_rel . n */
 
@@ -68,6 +73,21 @@ namespace MembraneContact {
     const double a = gt * dt / mt;
     if (a < 1.0e-8) return gt;
     return -mt * expm1(-a) / dt;
+  }
+
+  /* the effective dashpot of a contact with history h (NHISTORY values),
+     from the cache or computed with meff() and cached */
+
+  template <class MeffFn>
+  static inline double contact_damping(double gt, double dt, int mode, double *h, MeffFn meff)
+  {
+    if (mode == LITERAL || gt == 0.0) return gt;
+    const double key = gt * dt;
+    if (fabs(h[4]) == key) return fabs(h[3]);
+    const double g = tangential_damping(gt, meff(), dt, mode);
+    h[3] = g;
+    h[4] = key;
+    return g;
   }
 
   /* tangential force fs (3) from the displacement xi (3, updated in place
@@ -97,11 +117,12 @@ namespace MembraneContact {
       xi[1] += vt[1] * dt;
       xi[2] += vt[2] * dt;
 
-      // sliding: |xi| <= mu fn / kt
-      const double ximax = kt > 0.0 ? mu * fn / kt : 0.0;
+      // sliding: |xi| <= mu fn / kt, i.e. kt |xi| <= mu fn (no division
+      // unless the contact slides)
+      const double ximax = mu * fn;
       const double xi2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-      if (xi2 > ximax * ximax) {
-        const double s = ximax > 0.0 ? ximax / sqrt(xi2) : 0.0;
+      if (kt * kt * xi2 > ximax * ximax) {
+        const double s = ximax > 0.0 ? ximax / (kt * sqrt(xi2)) : 0.0;
         xi[0] *= s;
         xi[1] *= s;
         xi[2] *= s;
@@ -128,14 +149,15 @@ namespace MembraneContact {
      (n from j to i, relative velocity at the contact point with lever arms
      radi and radj, torque lever arms radi - delta/2 and radj - delta/2) and
      the law above.  rsq = |xi - xj|^2 < (radi + radj)^2 must hold.
+     gteff is the tangential dashpot (contact_damping()).
      Output: force on i (fij, j gets -fij), torques on i and j, the normal
      force magnitude (fnout) and the tangential force (fsout, may be null). */
 
-  static inline void pair_contact(const Coeffs &c, int mode, double dt, int update,
+  static inline void pair_contact(const Coeffs &c, double gteff, double dt, int update,
                                   const double *del, double rsq, double radi, double radj,
                                   const double *vi, const double *vj, const double *omi,
-                                  const double *omj, double meff, double *xi, double *fij,
-                                  double *tori, double *torj, double &fnout, double *fsout)
+                                  const double *omj, double *xi, double *fij, double *tori,
+                                  double *torj, double &fnout, double *fsout)
   {
     const double r = sqrt(rsq);
     const double rinv = 1.0 / r;
@@ -153,8 +175,7 @@ namespace MembraneContact {
 
     const double fn = normal_force(c.kn, c.gn, delta, vn);
     double fs[3];
-    tangential_force(c.kt, tangential_damping(c.gt, meff, dt, mode), c.mu, fn, n, vt, dt, update,
-                     xi, fs);
+    tangential_force(c.kt, gteff, c.mu, fn, n, vt, dt, update, xi, fs);
 
     fij[0] = fn * n[0] + fs[0];
     fij[1] = fn * n[1] + fs[1];

@@ -72,20 +72,6 @@ void PairGranFazekasHistory::update_rigid_masses()
   comm->forward_comm(this);
 }
 
-// effective mass of a pair; a frozen partner (fix freeze) counts as infinite
-double PairGranFazekasHistory::pair_meff(int i, int j) const
-{
-  double mi = atom->rmass[i], mj = atom->rmass[j];
-  if (fix_rigid) {
-    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
-    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
-  }
-  const int *mask = atom->mask;
-  if (mask[i] & freeze_group_bit) return mj;
-  if (mask[j] & freeze_group_bit) return mi;
-  return mi * mj / (mi + mj);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::compute(int eflag, int vflag)
@@ -271,22 +257,25 @@ double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double
   if (rsq >= radsum * radsum) return 0.0;
 
   // find the history of this pair in i's neighbor list
-  double xi[3] = {0.0, 0.0, 0.0};
+  double xi[MembraneContact::NHISTORY] = {0.0, 0.0, 0.0, 0.0, 0.0};
   const int jnum = list->numneigh[i];
   const int *jlist = list->firstneigh[i];
   const double *allhistory = fix_history->firstvalue[i];
   for (int jj = 0; jj < jnum; jj++)
     if ((jlist[jj] & NEIGHMASK) == j) {
-      for (int k = 0; k < 3; k++) xi[k] = allhistory[MembraneContact::NHISTORY * jj + k];
+      for (int k = 0; k < MembraneContact::NHISTORY; k++)
+        xi[k] = allhistory[MembraneContact::NHISTORY * jj + k];
       break;
     }
 
   double **x = atom->x;
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   double fij[3], tori[3], torj[3], fn, fs[3];
-  MembraneContact::pair_contact(params[itype][jtype], tdamp, dt, 0, del, rsq, radius[i], radius[j],
-                                atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
-                                pair_meff(i, j), xi, fij, tori, torj, fn, fs);
+  const MembraneContact::Coeffs &c = params[itype][jtype];
+  const double gteff = MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp);
+  MembraneContact::pair_contact(c, gteff, dt, 0, del, rsq, radius[i], radius[j], atom->v[i],
+                                atom->v[j], atom->omega[i], atom->omega[j], xi, fij, tori, torj, fn,
+                                fs);
   const double r = sqrt(rsq);
   fforce = fn / r;
   svector[0] = fs[0];

@@ -49,7 +49,20 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
   void allocate_params();
   void update_rigid_masses();
-  double pair_meff(int, int) const;
+
+  // effective mass of a pair; a frozen partner (fix freeze) counts as infinite
+  double pair_meff(int i, int j) const
+  {
+    double mi = atom->rmass[i], mj = atom->rmass[j];
+    if (fix_rigid) {
+      if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+      if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+    }
+    const int *mask = atom->mask;
+    if (mask[i] & freeze_group_bit) return mj;
+    if (mask[j] & freeze_group_bit) return mi;
+    return mi * mj / (mi + mj);
+  }
 
   // the pair loop over ilist[iifrom..iito), written once for the serial and
   // the OpenMP style; f and torque are the (per-thread) accumulators and
@@ -97,14 +110,17 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         double *history = &allhistory[NH * jj];
         if (rsq >= radsum * radsum) {
           touch[jj] = 0;
-          history[0] = history[1] = history[2] = 0.0;
+          for (int k = 0; k < NH; k++) history[k] = 0.0;
           continue;
         }
         touch[jj] = 1;
 
-        MembraneContact::pair_contact(ci[type[j]], tdamp, dt, update_history, del, rsq, radi,
-                                      radius[j], v[i], v[j], omega[i], omega[j], pair_meff(i, j),
-                                      history, fij, tori, torj, fn, nullptr);
+        const MembraneContact::Coeffs &c = ci[type[j]];
+        const double gteff = MembraneContact::contact_damping(c.gt, dt, tdamp, history,
+                                                              [&]() { return pair_meff(i, j); });
+        MembraneContact::pair_contact(c, gteff, dt, update_history, del, rsq, radi, radius[j], v[i],
+                                      v[j], omega[i], omega[j], history, fij, tori, torj, fn,
+                                      nullptr);
         if (factor_lj != 1.0)
           for (int k = 0; k < 3; k++) {
             fij[k] *= factor_lj;

@@ -1,7 +1,7 @@
 ---
 lammps_version: 4 Feb 2025
 tags: generated
-date_generated: Mon Dec 14 03:56:07 2026
+date_generated: Mon Dec 14 05:00:09 2026
 epsilon: 5e-14
 skip_tests: single
 prerequisites: ! |
