@@ -1,0 +1,280 @@
+#!/usr/bin/python3
+"""MEMBRANE benchmarks: one command for issues 3 (contact law), 4 (membrane)
+and 5 (platens + cylinder).  Usage (from anywhere):
+
+    /usr/bin/python3 bench/run_all.py [--quick] [--only contact,membrane,platen]
+
+--quick: 1/8 of the grains (3,375; half the cylinder's radius and height,
+a 72x54-node membrane) and fewer steps: a few minutes.  The full set uses
+27,000 grains and the paper's 138x108-node membrane.
+Packings are made once with LAMMPS itself (bench/packing/) and kept in
+bench/build/ (git-ignored); results go to bench/results/*.json and *.png."""
+import argparse, json, os, shutil, subprocess, sys, time
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchlib import (BENCH, BUILD, RESULTS, ROOT, commit, lammps, machine, parse_runs,
+                      stats, write_json)
+sys.path.insert(0, os.path.join(BENCH, "contact"))
+import bench_contact
+
+PY = "/usr/bin/python3"
+
+
+def packing(geom, N, R=None, H=None):
+    """dense packing data file (made once); returns (path, ztop)"""
+    os.makedirs(BUILD, exist_ok=True)
+    name = os.path.join(BUILD, "data.%s.%d" % (geom, N))
+    if not os.path.exists(name):
+        seed = os.path.join(BUILD, "seed.%s.%d" % (geom, N))
+        if not os.path.exists(seed):
+            args = [PY, os.path.join(BENCH, "packing", "seed_positions.py"), geom, str(N), seed]
+            if geom == "cyl":
+                args += [repr(R), repr(H)]
+            subprocess.check_call(args)
+        v = {"geom": geom, "seed": seed, "out": name}
+        if geom == "cyl":
+            v.update(R=R, H=H)
+        print("  making packing %s (LAMMPS, 2 ranks) ..." % name, flush=True)
+        lammps(os.path.join(BENCH, "packing", "in.pack"), name + ".log", np=2, variables=v)
+    ztop = float(open(name + ".ztop").read().split()[0])
+    return name, ztop
+
+
+def carve(N, R, H):
+    """grains in a cylinder of radius R (inner side of the membrane) and
+    height H, cut from the dense periodic packing of N grains (data.box.N,
+    tiled in z): every grain with its surface inside the cylinder.
+    Returns (path, ztop = H)"""
+    import numpy as np
+    box, _ = packing("box", N)
+    out = os.path.join(BUILD, "data.cylcut.%d.R%g.H%g" % (N, R, H))
+    if not os.path.exists(out):
+        txt = open(box).read()
+        L = float([l for l in txt.splitlines() if l.endswith("xlo xhi")][0].split()[1])
+        body = txt.split("Atoms # sphere")[1].split("Velocities")[0].strip().splitlines()
+        a = np.array([[float(x) for x in l.split()[:7]] for l in body])
+        d, x, y, z = a[:, 2], a[:, 4] - L / 2, a[:, 5] - L / 2, np.mod(a[:, 6], L)
+        sel = []
+        for k in range(int(np.ceil(H / L)) + 1):
+            zk = z + k * L
+            m = (np.hypot(x, y) + d / 2 <= R) & (zk - d / 2 >= 0) & (zk + d / 2 <= H)
+            sel += [(dd, xx, yy, zz) for dd, xx, yy, zz in zip(d[m], x[m], y[m], zk[m])]
+        with open(out, "w") as f:
+            f.write("grains cut from %s: cylinder R=%g H=%g (bench/run_all.py)\n\n%d atoms\n1 atom types\n\n"
+                    % (os.path.basename(box), R, H, len(sel)))
+            f.write("%g %g xlo xhi\n%g %g ylo yhi\n%g %g zlo zhi\n\nAtoms # sphere\n\n"
+                    % (-R - 1e-3, R + 1e-3, -R - 1e-3, R + 1e-3, -1e-3, H + 1e-3))
+            for i, (dd, xx, yy, zz) in enumerate(sel):
+                f.write("%d 1 %.10g 7500 %.10g %.10g %.10g\n" % (i + 1, dd, xx, yy, zz))
+    return out, H
+
+
+def hybrid(data):
+    """the same grains as atom_style hybrid sphere bond (molecule 0)"""
+    out = data + ".hybrid"
+    if os.path.exists(out):
+        return out
+    sec, lines = None, []
+    for line in open(data):
+        s = line.strip()
+        if s and s[0].isalpha() and not s[0].isdigit():
+            sec = s.split()[0]
+            if sec == "Atoms":
+                line = "Atoms # hybrid\n"
+            elif sec == "Pair":
+                sec = "skip"; continue
+        elif sec == "Atoms" and s:
+            w = s.split()   # id type diameter density x y z [ix iy iz]
+            line = " ".join([w[0], w[1], w[4], w[5], w[6], w[2], w[3], "0"] + w[7:]) + "\n"
+        elif sec == "skip":
+            continue
+        lines.append(line)
+    open(out, "w").writelines(lines)
+    return out
+
+
+def membrane_data(Rnode, ztop, offset):
+    """membrane of the paper's spacing around the sample: the end rings' nodes
+    (radius 0.5 mm) clear both platens (z = 0 and ztop), free ends"""
+    import math
+    h = 0.5e-3 * math.sqrt(3) / 2
+    z0 = 0.55e-3
+    rings = int(math.floor((ztop - 0.55e-3 - z0) / h)) + 1
+    out = os.path.join(BUILD, "data.membrane.R%g.rings%d" % (Rnode, rings))
+    if not os.path.exists(out):
+        subprocess.check_call([PY, os.path.join(ROOT, "tools", "membrane_lattice.py"),
+                               "--radius", repr(Rnode), "--rings", str(rings), "--z0", repr(z0),
+                               "--height", repr((rings - 1) * h),
+                               "--grains-types", "1", "--id-offset", str(offset),
+                               "--molecule", "1", "-o", out])
+    return out
+
+
+def bench_membrane(cfg, meta):
+    data, ztop = carve(cfg["N"], cfg["R"], cfg["H"])
+    ngr = int(open(data).read().split(" atoms")[0].split()[-1])
+    hdata = hybrid(data)
+    mem = membrane_data(cfg["R"] + 0.5e-3, ztop, ngr)
+    nodes = int([l for l in open(mem) if l.strip().endswith("atoms")][0].split()[0])
+    variants = ["A", "A2", "B"]
+    runs = {v: [] for v in variants}
+    cmds = {}
+    for rep in range(cfg["mem_reps"]):
+        for v in (variants if rep % 2 == 0 else variants[::-1]):
+            log = os.path.join(BUILD, "log.membrane.%s.%s.%d" % (cfg["tag"], v, rep))
+            cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_cost"), log, variables={
+                "variant": v, "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop,
+                "R": cfg["R"], "nwarm": cfg["mem_warm"], "nsteps": cfg["mem_steps"]})
+            cmds[v] = "cd bench/build && " + cmd
+            runs[v].append([r for r in parse_runs(log) if r["label"] == v][0])
+    res = {"grains": ngr, "membrane_nodes": nodes, "membrane_data": os.path.basename(mem),
+           "upper_platen_z": ztop, "steps_per_run": cfg["mem_steps"],
+           "warmup_steps": cfg["mem_warm"], "repetitions": cfg["mem_reps"],
+           "commands": cmds, "variants": {
+               "A": "grains (atom_style sphere) + hard cylinder (fix wall/gran zcylinder, fazekas) + 2 platens",
+               "A2": "as A with atom_style hybrid sphere bond",
+               "B": "grains + membrane (bond membrane, fix membrane/pressure 500 Pa, nodes nve, grain-node contacts, node-node excluded) + 2 platens"}}
+    for v in variants:
+        rs = runs[v]
+        res[v] = {"loop_s": stats([r["loop"] for r in rs]),
+                  "neigh_builds": [r.get("neigh_builds") for r in rs],
+                  "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
+                                  for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+    n = cfg["mem_reps"]
+    res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
+    res["membrane_on_top_of_A2_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A2"][k]["loop"] - 1) for k in range(n)])
+    res["hybrid_style_percent"] = stats([100 * (runs["A2"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
+    res["target_percent"] = 25
+    res["target_met"] = res["membrane_on_top_percent"]["median"] <= 25
+    res.update(meta)
+    write_json("membrane%s.json" % cfg["sfx"], res)
+    # plot: stacked breakdown
+    from benchlib import plt
+    p = plt()
+    fig, ax = p.subplots(figsize=(6, 4))
+    bottom = [0.0] * 3
+    for k in ("Pair", "Bond", "Neigh", "Comm", "Modify", "Other", "Output"):
+        vals = [res[v]["breakdown_s"][k]["median"] / res["A"]["loop_s"]["median"] for v in variants]
+        ax.bar(variants, vals, bottom=bottom, label=k)
+        bottom = [b + x for b, x in zip(bottom, vals)]
+    ax.axhline(1.25, color="k", ls="--", lw=0.8); ax.text(2.4, 1.27, "target A+25%", ha="right", fontsize=8)
+    for i, v in enumerate(variants):
+        ax.text(i, bottom[i] + 0.02, "%d rebuilds" % int(sorted(res[v]["neigh_builds"])[n // 2]), ha="center", fontsize=8)
+    ax.set_ylabel("time / loop time of A (median)")
+    ax.set_title("membrane cost: %d grains + %d nodes, %d steps, B = A %+.0f%%"
+                 % (ngr, nodes, cfg["mem_steps"], res["membrane_on_top_percent"]["median"]), fontsize=9)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout(); fig.savefig(os.path.join(RESULTS, "membrane%s.png" % cfg["sfx"]), dpi=110)
+    return res
+
+
+def bench_platen(cfg, meta):
+    data, ztop = carve(cfg["N"], cfg["R"], cfg["H"])
+    ngr = int(open(data).read().split(" atoms")[0].split()[-1])
+    log = os.path.join(BUILD, "log.platen.%s" % cfg["tag"])
+    cmd, _ = lammps(os.path.join(BENCH, "platen", "in.platen_cost"), log, variables={
+        "grains": data, "ztop": ztop, "R": cfg["R"], "nsteps": cfg["pl_steps"], "nrep": cfg["pl_reps"]})
+    runs = {}
+    for r in parse_runs(log):
+        if r["label"]:
+            v, k = r["label"].split()
+            runs.setdefault(v, {})[int(k)] = r
+    ks = sorted(runs["W0"])
+    frac = [100 * (1 - runs["W0"][k]["loop"] / runs["W2"][k]["loop"]) for k in ks]
+    frac1 = [100 * (1 - runs["W0"][k]["loop"] / runs["W1"][k]["loop"]) for k in ks]
+    cyl = [100 * (runs["W2"][k]["loop"] - runs["W1"][k]["loop"]) / runs["W2"][k]["loop"] for k in ks]
+    modfrac = [100 * runs["W2"][k]["sections"]["Modify"] / runs["W2"][k]["loop"] for k in ks]
+    mod0 = [100 * runs["W0"][k]["sections"]["Modify"] / runs["W0"][k]["loop"] for k in ks]
+    walls_mod = [100 * (runs["W2"][k]["sections"]["Modify"] - runs["W0"][k]["sections"]["Modify"]) / runs["W2"][k]["loop"] for k in ks]
+    res = {"grains": ngr, "steps_per_run": cfg["pl_steps"], "repetitions": cfg["pl_reps"],
+           "command": "cd bench/build && " + cmd,
+           "variants": {"W2": "pair + nve/sphere + 2 platens + cylinder", "W1": "pair + nve/sphere + 2 platens",
+                        "W0": "pair + nve/sphere"},
+           "walls_percent_of_step": stats(frac), "platens_percent_of_step": stats(frac1),
+           "cylinder_percent_of_step": stats(cyl),
+           "walls_modify_percent_of_step": stats(walls_mod),
+           "modify_percent_of_step_with_walls": stats(modfrac),
+           "modify_percent_of_step_without_walls": stats(mod0),
+           "loop_s": {v: stats([runs[v][k]["loop"] for k in ks]) for v in ("W0", "W1", "W2")},
+           "breakdown_s": {v: {s: stats([runs[v][k]["sections"].get(s, 0) for k in ks])
+                               for s in ("Pair", "Neigh", "Comm", "Modify", "Other")} for v in ("W0", "W1", "W2")},
+           "target_percent": 5}
+    res["target_met"] = res["walls_modify_percent_of_step"]["median"] <= 5  # the loop-time difference is biased: without walls the released packing loosens and Pair gets cheaper
+    res.update(meta)
+    write_json("platen%s.json" % cfg["sfx"], res)
+    from benchlib import plt
+    p = plt()
+    fig, ax = p.subplots(figsize=(5.5, 3.8))
+    xs = ["platens", "cylinder", "both\n(loop-time diff.)", "both\n(Modify diff.)"]
+    ys = [res["platens_percent_of_step"], res["cylinder_percent_of_step"], res["walls_percent_of_step"],
+          res["walls_modify_percent_of_step"]]
+    ax.bar(xs, [y["median"] for y in ys], yerr=[[y["median"] - y["min"] for y in ys], [y["max"] - y["median"] for y in ys]], capsize=3)
+    ax.axhline(5, color="k", ls="--", lw=0.8); ax.text(3.4, 5.2, "target 5%", ha="right", fontsize=8)
+    ax.set_ylabel("% of a grain step")
+    ax.set_title("platens + cylinder, %d grains, median [min,max] of %d" % (ngr, cfg["pl_reps"]), fontsize=9)
+    fig.tight_layout(); fig.savefig(os.path.join(RESULTS, "platen%s.png" % cfg["sfx"]), dpi=110)
+    return res
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", default="contact,membrane,platen")
+    a = ap.parse_args()
+    if a.quick:
+        cfg = dict(tag="quick", sfx="_quick", N=3375, R=5.25e-3, H=23e-3, c_steps=200, c_reps=3,
+                   mem_warm=100, mem_steps=500, mem_reps=3, pl_steps=300, pl_reps=3)
+    else:
+        cfg = dict(tag="full", sfx="", N=27000, R=10.5e-3, H=46e-3, c_steps=100, c_reps=3,
+                   mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4)
+    meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (build/lmp)",
+            "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
+            ("" if a.only == "contact,membrane,platen" else " --only " + a.only),
+            "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+            "note": "machine shared with other jobs; ratios measured within one run (interleaved)"}
+    todo = a.only.split(",")
+    summary = []
+    t0 = time.time()
+    if "contact" in todo:
+        print("contact benchmark ...", flush=True)
+        data, _ = packing("box", cfg["N"])
+        out = bench_contact.run(data, cfg["tag"], cfg["c_steps"], cfg["c_reps"])
+        out["targets"] = bench_contact.targets(out)
+        out.update(meta)
+        out["ratio_vs_gran_hertz_history"] = out["configs"]["1rank"]["ratio_vs_gran_hertz_history"]["median"]
+        write_json("contact%s.json" % cfg["sfx"], out)
+        bench_contact.plot(out, os.path.join(RESULTS, "contact%s.png" % cfg["sfx"]))
+        for c, r in out["configs"].items():
+            fz = r["pair_style_used"]
+            s = r["styles"]
+            summary.append(("contact %s: %s us/atom-step (x procs)" % (c, fz),
+                            "%.3f" % s[fz]["us_per_atom_step_x_procs"]["median"], ""))
+            for key, tgt in (("ratio_vs_gran_hertz_history", "<= 0.8"),
+                             ("ratio_vs_gran_hertz_history_omp", "<= 1.0"),
+                             ("speedup_vs_granular_fazekas", ">= 1.4"),
+                             ("speedup_vs_granular_hertz_linear_history", "")):
+                x = r[key]
+                summary.append(("contact %s: %s" % (c, key), "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), tgt))
+    if "membrane" in todo:
+        print("membrane benchmark ...", flush=True)
+        r = bench_membrane(cfg, meta)
+        x = r["membrane_on_top_percent"]
+        summary.append(("membrane: B on top of A (%)", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), "<= 25"))
+        x = r["hybrid_style_percent"]
+        summary.append(("membrane: of which hybrid atom style A2/A (%)", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), ""))
+        summary.append(("membrane: neighbour rebuilds A / A2 / B per %d steps" % r["steps_per_run"],
+                        " / ".join(str(sorted(r[v]["neigh_builds"])[len(r[v]["neigh_builds"]) // 2]) for v in ("A", "A2", "B")), ""))
+    if "platen" in todo:
+        print("platen benchmark ...", flush=True)
+        r = bench_platen(cfg, meta)
+        for key, tgt in (("walls_modify_percent_of_step", "<= 5"), ("walls_percent_of_step", "(biased)"), ("platens_percent_of_step", ""),
+                         ("cylinder_percent_of_step", "")):
+            x = r[key]
+            summary.append(("platen: %s" % key, "%.1f [%.1f, %.1f]" % (x["median"], x["min"], x["max"]), tgt))
+    print("\n%-70s %-22s %s" % ("quantity (median [min, max])", "measured", "target"))
+    for q, m, t in summary:
+        print("%-70s %-22s %s" % (q, m, t))
+    print("\n(%.0f s; results in %s)" % (time.time() - t0, RESULTS))
+
+
+if __name__ == "__main__":
+    main()

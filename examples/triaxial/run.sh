@@ -1,0 +1,40 @@
+#!/bin/bash
+# Triaxial test of Fazekas et al. with the MEMBRANE package.
+#   bash examples/triaxial/run.sh demo  [/path/to/lmp]   preparation + run (c) to 10 %
+#   bash examples/triaxial/run.sh small [/path/to/lmp]   preparation + runs a-d to 25 %
+#   bash examples/triaxial/run.sh paper [/path/to/lmp]   preparation + runs a-d to 25 %
+# Environment: NP (MPI ranks, 2), PY (python with numpy+matplotlib, /usr/bin/python3),
+# RUNS (override the list of runs), STRAIN (override the final strain).
+# Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
+set -e
+scale=${1:-demo}
+lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
+here=$(cd "$(dirname "$0")" && pwd)
+NP=${NP:-2}
+PY=${PY:-/usr/bin/python3}
+case $scale in
+  demo)  runs=${RUNS:-c};       strain=${STRAIN:-0.10}; extra="-var maxrelax 30000" ;;
+  small) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
+  paper) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
+  *) echo "scale must be demo, small or paper"; exit 1 ;;
+esac
+export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
+out=$here/out-$scale
+mkdir -p "$out"
+cd "$here"
+t0=$(date +%s)
+bash gen.sh $scale $PY
+if [ ! -f "$out/prep.restart" ]; then
+  mpirun -np $NP "$lmp" -var scale $scale $extra -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare"
+fi
+grep '^PREP' "$out/log.prepare" || true
+t1=$(date +%s)
+for r in $runs; do
+  mpirun -np $NP "$lmp" -var scale $scale -var run $r -var strain_max $strain -in in.run \
+      -log "$out/log.run_$r" > "$out/screen.run_$r"
+  grep '^PROGRESS' "$out/log.run_$r" | tail -1
+done
+t2=$(date +%s)
+$PY "$here/../../tools/triaxial_analysis.py" "$out" --strain 0.10 > "$out/analysis.txt"
+echo "wall time: preparation $((t1-t0)) s, runs $((t2-t1)) s, total $(( $(date +%s)-t0 )) s"
+echo "plots: $out/stress.png volumetric.png tilt.png section_*.png; numbers: $out/analysis.json"
