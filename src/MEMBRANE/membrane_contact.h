@@ -100,15 +100,27 @@ namespace MembraneContact {
                                       int update, double *xi, double *fs)
   {
     if (update) {
-      // rotate xi into the current contact plane, keeping its length
+      // rotate xi into the current contact plane, keeping its length; skipped
+      // when its normal component changes the force by < 1e-10 mu fn (as
+      // LAMMPS's linear_history does), which saves a division and a sqrt per
+      // contact in a packing at rest
       const double xin = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
-      if (xin != 0.0) {
+      if (fabs(xin) * kt > 1.0e-10 * mu * fn) {
         const double len2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
         xi[0] -= xin * n[0];
         xi[1] -= xin * n[1];
         xi[2] -= xin * n[2];
-        const double plen2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-        const double s = plen2 > 0.0 ? sqrt(len2 / plen2) : 0.0;
+        // rescale by |xi_old|/|xi_proj| = 1/sqrt(1 - t), t = xin^2/len2; for
+        // the usual small turn per step the series 1 + t/2 + 3t^2/8 is exact
+        // to round-off (error 5t^3/16) and saves a sqrt
+        const double t = xin * xin / len2;
+        double s;
+        if (t < 1.0e-6)
+          s = 1.0 + t * (0.5 + 0.375 * t);
+        else {
+          const double plen2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+          s = plen2 > 0.0 ? sqrt(len2 / plen2) : 0.0;
+        }
         xi[0] *= s;
         xi[1] *= s;
         xi[2] *= s;

@@ -109,8 +109,10 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         const double radsum = radi + radius[j];
         double *history = &allhistory[NH * jj];
         if (rsq >= radsum * radsum) {
-          touch[jj] = 0;
-          for (int k = 0; k < NH; k++) history[k] = 0.0;
+          if (touch[jj]) {    // the contact just opened: forget it
+            touch[jj] = 0;
+            for (int k = 0; k < NH; k++) history[k] = 0.0;
+          }
           continue;
         }
         touch[jj] = 1;
