@@ -76,8 +76,9 @@ if [ ! -f "$BDIR/.complete" ]; then
   touch "$BDIR/.complete"
   echo "lammps-build: built $KEY in $(cat "$BDIR/build-seconds") s" >&2
   # keep the three newest keyed builds; ccache keeps the objects
-  ls -1dt "$CACHE"/build/lammps-*-pkg-* 2>/dev/null | tail -n +4 | xargs -r rm -rf
-  ls -1dt "$CACHE"/build/lammps-*-bare-* 2>/dev/null | tail -n +3 | xargs -r rm -rf
+  # (ls fails when a kind has no build yet: not an error)
+  { ls -1dt "$CACHE"/build/lammps-*-pkg-* 2>/dev/null || true; } | tail -n +4 | xargs -r rm -rf
+  { ls -1dt "$CACHE"/build/lammps-*-bare-* 2>/dev/null || true; } | tail -n +3 | xargs -r rm -rf
 else
   echo "lammps-build: reusing $KEY" >&2
 fi

@@ -1,0 +1,9 @@
+# The README's demo: preparation + run (c) to 10 % strain at the demo scale,
+# as `tools/setup.sh demo` runs it (about 4 minutes on 2 cores); passes when
+# run (c) reaches 10 % with no grain outside the membrane, no error, no NaN.
+membrane_add_lmp_test(triaxial_demo
+  COMMAND bash ${CMAKE_SOURCE_DIR}/examples/triaxial/run.sh demo ${LMP}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/triaxial
+  PASS_REGEX "PROGRESS run c: strain 0.1000 of 0.10, sigma/sigma0 [0-9.]+, eps_v [-0-9.e]+, outside \\(last window\\) 0,"
+  FAIL_REGEX "ERROR|nan|Lost atoms" LABELS "triaxial;demo" TIMEOUT 1500)
+set_tests_properties(triaxial_demo PROPERTIES PROCESSORS 2)
