@@ -35,8 +35,8 @@ void GranSubModNormalFazekas::coeffs_to_local()
   k = coeffs[0];
   damp = coeffs[1];
   if (k <= 0.0 || damp < 0.0)
-    error->all(FLERR, "Granular normal model fazekas: kn must be > 0 and gn >= 0 (got {} {})",
-               k, damp);
+    error->all(FLERR, "Granular normal model fazekas: kn must be > 0 and gn >= 0 (got {} {})", k,
+               damp);
 }
 
 double GranSubModNormalFazekas::calculate_forces()
@@ -92,8 +92,9 @@ void GranSubModTangentialFazekas::coeffs_to_local()
 void GranSubModTangentialFazekas::calculate_forces()
 {
   double *h = &gm->history[history_index];
-  const double gteff =
-      MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, [&]() { return gm->meff; });
+  const double gteff = MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, [&]() {
+    return gm->meff;
+  });
   MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr,
                                     gm->dt, gm->history_update, h, gm->fs);
 }

@@ -96,8 +96,8 @@ namespace MembraneContact {
      force fn and the effective dashpot coefficient gteff */
 
   static inline void tangential_force(double kt, double gteff, double mu, double fn,
-                                      const double *n, const double *vt, double dt,
-                                      int update, double *xi, double *fs)
+                                      const double *n, const double *vt, double dt, int update,
+                                      double *xi, double *fs)
   {
     if (update) {
       // rotate xi into the current contact plane, keeping its length; skipped
@@ -155,7 +155,6 @@ namespace MembraneContact {
       fs[2] *= s;
     }
   }
-
 
   /* one sphere-sphere contact, the geometry as in LAMMPS's GranularModel
      (n from j to i, relative velocity at the contact point with lever arms

@@ -45,8 +45,8 @@ struct Entry {
 const Entry entries[] = {
     {"pair", "gran/fazekas/history", "MEMBRANE contact law pair style",
      &create_style<PairGranFazekasHistory>, nullptr},
-    {"bond", "membrane", "MEMBRANE zero-rest-length damped spring",
-     &create_style<BondMembrane>, nullptr},
+    {"bond", "membrane", "MEMBRANE zero-rest-length damped spring", &create_style<BondMembrane>,
+     nullptr},
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
      &create_fix<FixMembranePressure>},
     {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_fix<FixPlaten>},

@@ -82,8 +82,8 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
   compute_loop(0, list->inum, atom->f, atom->torque,
                [&](int i, int j, const double *fij, const double *del) {
                  if (evflag)
-                   ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2],
-                                del[0], del[1], del[2]);
+                   ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2], del[0],
+                                del[1], del[2]);
                });
 }
 
@@ -98,13 +98,15 @@ void PairGranFazekasHistory::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "tdamp") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history tdamp", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history tdamp", error);
       if (strcmp(arg[iarg + 1], "stable") == 0)
         tdamp = MembraneContact::STABLE;
       else if (strcmp(arg[iarg + 1], "literal") == 0)
         tdamp = MembraneContact::LITERAL;
       else
-        error->all(FLERR, "Pair style gran/fazekas/history: unknown tdamp value {} (stable or literal)",
+        error->all(FLERR,
+                   "Pair style gran/fazekas/history: unknown tdamp value {} (stable or literal)",
                    arg[iarg + 1]);
       iarg += 2;
     } else
@@ -130,8 +132,10 @@ void PairGranFazekasHistory::allocate_params()
 void PairGranFazekasHistory::coeff(int narg, char **arg)
 {
   if (narg != 7)
-    error->all(FLERR, "Pair coeff for gran/fazekas/history: expected 'I J kn gn kt gt mu', got {} "
-               "arguments", narg);
+    error->all(FLERR,
+               "Pair coeff for gran/fazekas/history: expected 'I J kn gn kt gt mu', got {} "
+               "arguments",
+               narg);
   allocate_params();
 
   int ilo, ihi, jlo, jhi;
@@ -144,11 +148,16 @@ void PairGranFazekasHistory::coeff(int narg, char **arg)
   c.kt = utils::numeric(FLERR, arg[4], false, lmp);
   c.gt = utils::numeric(FLERR, arg[5], false, lmp);
   c.mu = utils::numeric(FLERR, arg[6], false, lmp);
-  if (c.kn <= 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: kn must be > 0, got {}", c.kn);
-  if (c.gn < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: gn must be >= 0, got {}", c.gn);
-  if (c.kt <= 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: kt must be > 0, got {}", c.kt);
-  if (c.gt < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: gt must be >= 0, got {}", c.gt);
-  if (c.mu < 0.0) error->all(FLERR, "Pair coeff for gran/fazekas/history: mu must be >= 0, got {}", c.mu);
+  if (c.kn <= 0.0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: kn must be > 0, got {}", c.kn);
+  if (c.gn < 0.0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: gn must be >= 0, got {}", c.gn);
+  if (c.kt <= 0.0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: kt must be > 0, got {}", c.kt);
+  if (c.gt < 0.0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: gt must be >= 0, got {}", c.gt);
+  if (c.mu < 0.0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: mu must be >= 0, got {}", c.mu);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -157,7 +166,8 @@ void PairGranFazekasHistory::coeff(int narg, char **arg)
       setflag[i][j] = 1;
       count++;
     }
-  if (count == 0) error->all(FLERR, "Pair coeff for gran/fazekas/history: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair coeff for gran/fazekas/history: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -165,10 +175,12 @@ void PairGranFazekasHistory::coeff(int narg, char **arg)
 void PairGranFazekasHistory::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
-    error->all(FLERR, "Pair style gran/fazekas/history requires atom attributes radius, rmass "
+    error->all(FLERR,
+               "Pair style gran/fazekas/history requires atom attributes radius, rmass "
                "and omega (e.g. atom_style sphere)");
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair style gran/fazekas/history requires ghost atoms to store velocity: "
+    error->all(FLERR,
+               "Pair style gran/fazekas/history requires ghost atoms to store velocity: "
                "use 'comm_modify vel yes'");
   if (lmp->citeme) lmp->citeme->add(cite_membrane);
   PairGranHookeHistory::init_style();
@@ -177,8 +189,10 @@ void PairGranFazekasHistory::init_style()
 double PairGranFazekasHistory::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair style gran/fazekas/history: coefficients for types {} {} are not set "
-               "(this law has no mixing rule)", i, j);
+    error->all(FLERR,
+               "Pair style gran/fazekas/history: coefficients for types {} {} are not set "
+               "(this law has no mixing rule)",
+               i, j);
   params[j][i] = params[i][j];
   return PairGranHookeHistory::init_one(i, j);
 }
@@ -247,8 +261,7 @@ void PairGranFazekasHistory::write_data_all(FILE *fp)
 ------------------------------------------------------------------------- */
 
 double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double rsq,
-                                      double /*factor_coul*/, double /*factor_lj*/,
-                                      double &fforce)
+                                      double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   fforce = 0.0;

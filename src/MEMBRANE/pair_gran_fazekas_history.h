@@ -118,8 +118,9 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         touch[jj] = 1;
 
         const MembraneContact::Coeffs &c = ci[type[j]];
-        const double gteff = MembraneContact::contact_damping(c.gt, dt, tdamp, history,
-                                                              [&]() { return pair_meff(i, j); });
+        const double gteff = MembraneContact::contact_damping(c.gt, dt, tdamp, history, [&]() {
+          return pair_meff(i, j);
+        });
         MembraneContact::pair_contact(c, gteff, dt, update_history, del, rsq, radi, radius[j], v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr);
