@@ -99,61 +99,67 @@ namespace MembraneContact {
                                       const double *n, const double *vt, double dt, int update,
                                       double *xi, double *fs)
   {
+    // work on local copies: one load and one store of the history
+    double x0 = xi[0], x1 = xi[1], x2 = xi[2];
+    const double fsmax = mu * fn;
     if (update) {
       // rotate xi into the current contact plane, keeping its length; skipped
       // when its normal component changes the force by < 1e-10 mu fn (as
-      // LAMMPS's linear_history does), which saves a division and a sqrt per
-      // contact in a packing at rest
-      const double xin = xi[0] * n[0] + xi[1] * n[1] + xi[2] * n[2];
-      if (fabs(xin) * kt > 1.0e-10 * mu * fn) {
-        const double len2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-        xi[0] -= xin * n[0];
-        xi[1] -= xin * n[1];
-        xi[2] -= xin * n[2];
+      // LAMMPS's linear_history does)
+      const double xin = x0 * n[0] + x1 * n[1] + x2 * n[2];
+      if (fabs(xin) * kt > 1.0e-10 * fsmax) {
+        const double len2 = x0 * x0 + x1 * x1 + x2 * x2;
+        x0 -= xin * n[0];
+        x1 -= xin * n[1];
+        x2 -= xin * n[2];
         // rescale by |xi_old|/|xi_proj| = 1/sqrt(1 - t), t = xin^2/len2; for
         // the usual small turn per step the series 1 + t/2 + 3t^2/8 is exact
         // to round-off (error 5t^3/16) and saves a sqrt
         const double t = xin * xin / len2;
-        double s;
+        double sc;
         if (t < 1.0e-6)
-          s = 1.0 + t * (0.5 + 0.375 * t);
+          sc = 1.0 + t * (0.5 + 0.375 * t);
         else {
-          const double plen2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-          s = plen2 > 0.0 ? sqrt(len2 / plen2) : 0.0;
+          const double plen2 = x0 * x0 + x1 * x1 + x2 * x2;
+          sc = plen2 > 0.0 ? sqrt(len2 / plen2) : 0.0;
         }
-        xi[0] *= s;
-        xi[1] *= s;
-        xi[2] *= s;
+        x0 *= sc;
+        x1 *= sc;
+        x2 *= sc;
       }
-      xi[0] += vt[0] * dt;
-      xi[1] += vt[1] * dt;
-      xi[2] += vt[2] * dt;
+      x0 += vt[0] * dt;
+      x1 += vt[1] * dt;
+      x2 += vt[2] * dt;
 
       // sliding: |xi| <= mu fn / kt, i.e. kt |xi| <= mu fn (no division
       // unless the contact slides)
-      const double ximax = mu * fn;
-      const double xi2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
-      if (kt * kt * xi2 > ximax * ximax) {
-        const double s = ximax > 0.0 ? ximax / (kt * sqrt(xi2)) : 0.0;
-        xi[0] *= s;
-        xi[1] *= s;
-        xi[2] *= s;
+      const double xi2 = x0 * x0 + x1 * x1 + x2 * x2;
+      if (kt * kt * xi2 > fsmax * fsmax) {
+        const double sc = fsmax > 0.0 ? fsmax / (kt * sqrt(xi2)) : 0.0;
+        x0 *= sc;
+        x1 *= sc;
+        x2 *= sc;
       }
+      xi[0] = x0;
+      xi[1] = x1;
+      xi[2] = x2;
     }
 
-    fs[0] = -kt * xi[0] - gteff * vt[0];
-    fs[1] = -kt * xi[1] - gteff * vt[1];
-    fs[2] = -kt * xi[2] - gteff * vt[2];
+    double f0 = -kt * x0 - gteff * vt[0];
+    double f1 = -kt * x1 - gteff * vt[1];
+    double f2 = -kt * x2 - gteff * vt[2];
 
     // Coulomb: |F_t| <= mu fn
-    const double fsmax = mu * fn;
-    const double fs2 = fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2];
+    const double fs2 = f0 * f0 + f1 * f1 + f2 * f2;
     if (fs2 > fsmax * fsmax) {
-      const double s = fsmax > 0.0 ? fsmax / sqrt(fs2) : 0.0;
-      fs[0] *= s;
-      fs[1] *= s;
-      fs[2] *= s;
+      const double sc = fsmax > 0.0 ? fsmax / sqrt(fs2) : 0.0;
+      f0 *= sc;
+      f1 *= sc;
+      f2 *= sc;
     }
+    fs[0] = f0;
+    fs[1] = f1;
+    fs[2] = f2;
   }
 
   /* one sphere-sphere contact, the geometry as in LAMMPS's GranularModel
