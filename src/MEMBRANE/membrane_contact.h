@@ -90,6 +90,21 @@ namespace MembraneContact {
     return g;
   }
 
+  /* shorten (a,b,c) so that k*|(a,b,c)| <= cap (to zero if cap is 0); no
+     division unless it is too long.  Used for both caps of the law:
+     kt*|xi| <= mu*fn and |F_t| <= mu*fn */
+
+  static inline void cap_length(double &a, double &b, double &c, double k, double cap)
+  {
+    const double len2 = a * a + b * b + c * c;
+    if (k * k * len2 > cap * cap) {
+      const double sc = cap > 0.0 ? cap / (k * sqrt(len2)) : 0.0;
+      a *= sc;
+      b *= sc;
+      c *= sc;
+    }
+  }
+
   /* tangential force fs (3) from the displacement xi (3, updated in place
      when update != 0), the unit normal n, the relative tangential velocity
      at the contact point vt (3, in the plane of n), the clamped normal
@@ -133,13 +148,7 @@ namespace MembraneContact {
 
       // sliding: |xi| <= mu fn / kt, i.e. kt |xi| <= mu fn (no division
       // unless the contact slides)
-      const double xi2 = x0 * x0 + x1 * x1 + x2 * x2;
-      if (kt * kt * xi2 > fsmax * fsmax) {
-        const double sc = fsmax > 0.0 ? fsmax / (kt * sqrt(xi2)) : 0.0;
-        x0 *= sc;
-        x1 *= sc;
-        x2 *= sc;
-      }
+      cap_length(x0, x1, x2, kt, fsmax);
       xi[0] = x0;
       xi[1] = x1;
       xi[2] = x2;
@@ -150,13 +159,7 @@ namespace MembraneContact {
     double f2 = -kt * x2 - gteff * vt[2];
 
     // Coulomb: |F_t| <= mu fn
-    const double fs2 = f0 * f0 + f1 * f1 + f2 * f2;
-    if (fs2 > fsmax * fsmax) {
-      const double sc = fsmax > 0.0 ? fsmax / sqrt(fs2) : 0.0;
-      f0 *= sc;
-      f1 *= sc;
-      f2 *= sc;
-    }
+    cap_length(f0, f1, f2, 1.0, fsmax);
     fs[0] = f0;
     fs[1] = f1;
     fs[2] = f2;

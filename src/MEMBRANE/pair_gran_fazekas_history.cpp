@@ -88,13 +88,12 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/fazekas/history [tdamp stable|literal] [limit_damping]
+   pair_style gran/fazekas/history [tdamp stable|literal]
 ------------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::settings(int narg, char **arg)
 {
   tdamp = MembraneContact::STABLE;
-  limit_damping = 1;    // the law never attracts
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "tdamp") == 0) {
@@ -208,7 +207,6 @@ void PairGranFazekasHistory::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) utils::sfread(FLERR, &tdamp, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&tdamp, 1, MPI_INT, 0, world);
-  limit_damping = 1;
 }
 
 void PairGranFazekasHistory::write_restart(FILE *fp)
