@@ -55,6 +55,15 @@ BDIR=$CACHE/build/$KEY
 export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=$CACHE CCACHE_NOHASHDIR=1
 ccache --max-size=5G >/dev/null
 
+# one build per key at a time: concurrent setups (several build dirs, CI)
+# wait here for the first one and then reuse its result
+mkdir -p "$CACHE/locks"
+exec 9> "$CACHE/locks/$KEY.lock"
+if ! flock -n 9; then
+  echo "lammps-build: waiting for another build of $KEY" >&2
+  flock 9
+fi
+
 if [ ! -f "$BDIR/.complete" ]; then
   echo "lammps-build: building $KEY in $BDIR" >&2
   mkdir -p "$BDIR/membrane"
@@ -75,9 +84,10 @@ if [ ! -f "$BDIR/.complete" ]; then
   echo "$(( $(date +%s) - start ))" > "$BDIR/build-seconds"
   touch "$BDIR/.complete"
   echo "lammps-build: built $KEY in $(cat "$BDIR/build-seconds") s" >&2
-  # keep the three newest keyed builds; ccache keeps the objects
-  # (ls fails when a kind has no build yet: not an error)
-  { ls -1dt "$CACHE"/build/lammps-*-pkg-* 2>/dev/null || true; } | tail -n +4 | xargs -r rm -rf
+  # keep the MEMBRANE_KEEP_BUILDS (6) newest keyed builds; ccache keeps the
+  # objects (ls fails when a kind has no build yet: not an error)
+  KEEP=${MEMBRANE_KEEP_BUILDS:-6}
+  { ls -1dt "$CACHE"/build/lammps-*-pkg-* 2>/dev/null || true; } | tail -n +$((KEEP + 1)) | xargs -r rm -rf
   { ls -1dt "$CACHE"/build/lammps-*-bare-* 2>/dev/null || true; } | tail -n +3 | xargs -r rm -rf
 else
   echo "lammps-build: reusing $KEY" >&2
