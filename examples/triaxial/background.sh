@@ -1,0 +1,47 @@
+#!/bin/bash
+# Long triaxial runs in the background that continue from their restarts:
+#   nohup bash examples/triaxial/background.sh paper /path/to/lmp "c d" 0.10 > /dev/null 2>&1 &
+# Runs the preparation (in.prepare continues from out-<scale>/prep.stage and
+# prep.s<N>.restart) until out-<scale>/prep.restart exists, then the runs in
+# the order given (in.run continues from restart.run_<X>) to the strain given.
+# Start it again after a kill or a reboot with the same command: it goes on
+# where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19).
+# Each launch runs copies of in.prepare and in.run frozen in out-<scale>/frozen/
+# (LAMMPS rereads its input file at every "jump SELF", so an edit of the
+# inputs must not reach a running job) and writes numbered logs
+# out-<scale>/log.prepare.<launch> and log.run_<X>.<launch>; the state of the
+# whole chain is in out-<scale>/background.log.
+set -e
+scale=${1:-paper}
+lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
+runs=${3:-c d}
+strain=${4:-0.10}
+NP=${NP:-1}
+NICE=${NICE:-19}
+here=$(cd "$(dirname "$0")" && pwd)
+out=$here/out-$scale
+export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
+cd "$here"
+bash gen.sh "$scale" /usr/bin/python3 > /dev/null
+launch=$(date +%Y%m%d-%H%M%S)
+mkdir -p "$out/frozen/$launch"
+cp in.prepare in.run "$out/frozen/$launch/"
+frozen=out-$scale/frozen/$launch
+say() { echo "$(date '+%F %T') $*" >> "$out/background.log"; }
+say "launch $launch: pid $$, lmp $lmp, NP $NP, nice $NICE, runs $runs to $strain"
+if [ ! -f "$out/prep.restart" ]; then
+  say "preparation: log.prepare.$launch"
+  nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -in "$frozen/in.prepare" \
+      -log "$out/log.prepare.$launch" > "$out/screen.prepare.$launch" 2>&1 \
+      || { say "preparation FAILED (rc $?)"; exit 1; }
+  grep '^PREP' "$out/log.prepare.$launch" >> "$out/background.log" || true
+fi
+[ -f "$out/prep.restart" ] || { say "no prep.restart after the preparation"; exit 1; }
+for r in $runs; do
+  say "run $r: log.run_$r.$launch"
+  nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var run "$r" -var strain_max "$strain" \
+      -in "$frozen/in.run" -log "$out/log.run_$r.$launch" > "$out/screen.run_$r.$launch" 2>&1 \
+      || { say "run $r FAILED (rc $?)"; exit 1; }
+  grep '^PROGRESS' "$out/log.run_$r.$launch" | tail -1 >> "$out/background.log" || true
+done
+say "chain done"
