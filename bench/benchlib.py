@@ -35,24 +35,28 @@ def commit():
         return "unknown"
 
 
-def lammps(infile, logfile, np=1, nthreads=1, variables=None, cwd=BUILD):
-    """run LAMMPS; returns (command string, wall seconds)"""
+def lammps(infile, logfile, np=1, nthreads=1, variables=None, cwd=BUILD, check=True, extra=None):
+    """run LAMMPS; returns (command string, wall seconds); with check=False
+    a failed run returns (command string, -returncode) instead of exiting"""
     cmd = []
     if np > 1:
         cmd += ["mpirun", "-np", str(np)]
-    cmd += [LMP, "-in", infile, "-log", logfile, "-screen", "none"]
+    cmd += [LMP, "-in", infile, "-log", logfile, "-screen", "none"] + list(extra or [])
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]
     env = dict(os.environ, OMP_NUM_THREADS=str(nthreads), **MPIENV)
     t0 = time.time()
     r = subprocess.run(cmd, cwd=cwd, env=env)
     dt = time.time() - t0
+    if r.returncode != 0 and not check:
+        return " ".join(cmd), -abs(r.returncode)
     if r.returncode != 0:
         sys.exit("LAMMPS failed (%d): %s\nsee %s" % (r.returncode, " ".join(cmd), logfile))
     return " ".join(cmd), dt
 
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+CPU = re.compile(r"^([0-9.]+)% CPU use with (\d+) MPI tasks x (\d+) OpenMP threads")
 SECT = re.compile(r"^(Pair|Bond|Kspace|Neigh|Comm|Output|Modify|Other)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)")
 
 
@@ -71,6 +75,11 @@ def parse_runs(logfile):
             runs.append(cur)
             continue
         if cur is not None:
+            m = CPU.match(line)
+            if m:
+                cur["cpu_percent"] = float(m.group(1))
+                cur["cpu_s"] = cur["loop"] * float(m.group(1)) / 100.0 * int(m.group(2)) * int(m.group(3))
+                continue
             m = SECT.match(line)
             if m and m.group(1) not in cur["sections"]:
                 cur["sections"][m.group(1)] = float(m.group(3))

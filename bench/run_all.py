@@ -15,6 +15,8 @@ from benchlib import (BENCH, BUILD, RESULTS, ROOT, commit, lammps, machine, pars
                       stats, write_json)
 sys.path.insert(0, os.path.join(BENCH, "contact"))
 import bench_contact
+for _d in ("accuracy", "stability", "skip", "scaling"):
+    sys.path.insert(0, os.path.join(BENCH, _d))
 
 PY = "/usr/bin/python3"
 
@@ -215,10 +217,34 @@ def bench_platen(cfg, meta):
     return res
 
 
+ALL = "contact,membrane,platen,accuracy,stability,skip,scaling"
+# issue 6 parts (demo scale in --quick; the full set adds the small sample)
+QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3],
+              acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
+              acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
+FULL6 = dict(QUICK6, acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5])
+
+
+def summary_accuracy(r, summary):
+    for m in ("stable", "literal"):
+        summary.append(("accuracy: largest dt, 1 %% pre-peak RMS error, tdamp %s (s)" % m,
+                        str(r["largest_dt_1pct_pre_peak_" + m]), ">= 2e-6 (stable)" if m == "stable" else "paper 1e-6"))
+        summary.append(("accuracy: largest dt within the ensemble spread after the peak, %s" % m,
+                        str(r["largest_dt_within_spread_post_peak_" + m]), ""))
+        summary.append(("accuracy: largest dt that ran / first that failed, %s" % m,
+                        "%s / %s" % (r["largest_stable_dt_" + m], r["first_failed_dt_" + m]), ""))
+    fl = r["ensemble_pre_peak_floor_rms"]
+    summary.append(("accuracy: pre-peak chaos floor (ensemble RMS vs reference)",
+                    "%.2g..%.2g" % (min(fl), max(fl)) if fl else "-", ""))
+    if "speedup_best_stable_vs_paper_dt_literal" in r:
+        summary.append(("accuracy: CPU speed-up, best stable dt vs 1e-6 literal",
+                        "%.2f" % r["speedup_best_stable_vs_paper_dt_literal"], ""))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--only", default="contact,membrane,platen")
+    ap.add_argument("--only", default=ALL)
     a = ap.parse_args()
     if a.quick:
         cfg = dict(tag="quick", sfx="_quick", N=3375, R=5.25e-3, H=23e-3, c_steps=200, c_reps=3,
@@ -228,7 +254,7 @@ def main():
                    mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4)
     meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (build/lmp)",
             "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
-            ("" if a.only == "contact,membrane,platen" else " --only " + a.only),
+            ("" if a.only == ALL else " --only " + a.only),
             "date": time.strftime("%Y-%m-%d %H:%M:%S"),
             "note": "machine shared with other jobs; ratios measured within one run (interleaved)"}
     todo = a.only.split(",")
@@ -263,6 +289,17 @@ def main():
         summary.append(("membrane: of which hybrid atom style A2/A (%)", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), ""))
         summary.append(("membrane: neighbour rebuilds A / A2 / B per %d steps" % r["steps_per_run"],
                         " / ".join(str(sorted(r[v]["neigh_builds"])[len(r[v]["neigh_builds"]) // 2]) for v in ("A", "A2", "B")), ""))
+    c6 = dict(QUICK6 if a.quick else FULL6)
+    if "accuracy" in todo:
+        import bench_accuracy
+        print("accuracy benchmark (run time against error) ...", flush=True)
+        r = bench_accuracy.run(c6)
+        r.update(meta)
+        write_json("accuracy%s.json" % cfg["sfx"], r)
+        bench_accuracy.plot(r, os.path.join(RESULTS, "accuracy%s.png" % cfg["sfx"]))
+        bench_accuracy.plot_curves(r, os.path.join(ROOT, r["prepared_sample"]),
+                                   os.path.join(RESULTS, "accuracy_curves%s.png" % cfg["sfx"]))
+        summary_accuracy(r, summary)
     if "platen" in todo:
         print("platen benchmark ...", flush=True)
         r = bench_platen(cfg, meta)

@@ -1,0 +1,224 @@
+"""Run time against error (issue 6, part 1): compression run (c) of the
+triaxial scene from one prepared sample, swept over the time step, the
+tangential dashpot (pair_style gran/fazekas/history tdamp stable|literal,
+with the matching fazekas or fazekas/literal model of the platens) and the
+neighbour skin.
+
+Error of sigma/sigma0(strain), on the curve as in.run writes it (averages
+over windows of 200 us of simulated time), interpolated to a common strain
+grid:
+  * before the peak: against the fine-dt reference (dt_ref, unperturbed),
+    RMS and max of r/r_ref - 1 over [eps_lo, eps_peak];
+  * after the peak: D = RMS of (r - m) over (eps_peak, eps_max], m the mean
+    of the reference ensemble (dt_ref; the unperturbed run and runs whose
+    grains were displaced by <= pert (1e-12 m) with different seeds); a run
+    is within the spread when D <= the largest leave-one-out D_k of the
+    ensemble's members.
+eps_peak = the strain of the maximum of the ensemble mean (smoothed over
+5 windows).  Time = CPU seconds of the timed loop (LAMMPS's loop time x
+%CPU: the machine is shared; wall seconds are in the JSON too)."""
+import os, sys
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+import triaxial_scene as ts  # noqa: E402
+
+WINDOW = 200e-6   # s of simulated time per curve point (in.run: 200 steps of 1e-6 s)
+
+
+def nprint(dt):
+    return max(1, int(round(WINDOW / dt)))
+
+
+def ratio_on(grid, curve):
+    c = np.array(curve)
+    if c.ndim != 2 or len(c) < 3:
+        return None
+    s, r = c[:, 1], c[:, 3]
+    if not np.all(np.isfinite(r)) or s[-1] < grid[-1]:
+        return None
+    return np.interp(grid, s, r)
+
+
+def run(cfg, log=print):
+    prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
+    smax = cfg["acc_strain"]
+    runs = []
+
+    def one(tag, **v):
+        v.setdefault("skin", 0.2e-3)
+        v.setdefault("tdamp", "stable")
+        v.setdefault("seed", 0)
+        v["nprint"] = nprint(v["dt"])
+        r = ts.compress(prep, "acc." + tag, strain_max=smax, run=cfg.get("acc_run", "c"), **v)
+        st = r["run"]
+        log("  %-28s %s  cpu %6.1f s  wall %6.1f s%s" % (
+            tag, "ok  " if r["ok"] else "FAIL", st["cpu_s"] if st else 0, st["loop"] if st else 0,
+            "" if r["ok"] else "  (" + str(r["error"]) + ")"))
+        r["tag"] = tag
+        runs.append(r)
+        return r
+
+    dref = cfg["acc_dt_ref"]
+    ens_seeds = cfg["acc_ens_seeds"]
+    log("  reference dt = %g s, ensemble seeds %s, strain to %g" % (dref, ens_seeds, smax))
+    ref = one("ref.dt%g" % dref, dt=dref)
+    if not ref["ok"]:
+        raise RuntimeError("the reference run failed: %s" % ref["error"])
+    ens = [ref]
+    dead = set()
+    sweep = {m: [] for m in ("stable", "literal")}
+    todo = list(cfg["acc_dts"])
+    for k, dt in enumerate(todo):
+        for m in (("stable", "literal") if k % 2 == 0 else ("literal", "stable")):
+            if m in dead:
+                continue
+            r = one("%s.dt%g" % (m, dt), dt=dt, tdamp=m)
+            r["dt"], r["tdamp"] = dt, m
+            sweep[m].append(r)
+            if not r["ok"]:
+                dead.add(m)
+        if k < len(ens_seeds):
+            ens.append(one("ens.seed%d" % ens_seeds[k], dt=dref, seed=ens_seeds[k]))
+    for s in ens_seeds[len(todo):]:
+        ens.append(one("ens.seed%d" % s, dt=dref, seed=s))
+    skins = []
+    for sk in cfg["acc_skins"]:
+        r = one("skin%g.dt%g" % (sk, cfg["acc_skin_dt"]), dt=cfg["acc_skin_dt"], skin=sk)
+        r["skin"] = sk
+        skins.append(r)
+
+    # ---- errors ----
+    grid = np.arange(cfg.get("acc_eps_lo", 0.002), smax - 0.001 + 1e-12, 0.00025)
+    E = np.array([ratio_on(grid, r["curve"]) for r in ens if r["ok"]])
+    mean = E.mean(axis=0)
+    k5 = np.ones(5) / 5
+    smooth = np.convolve(mean, k5, mode="same")
+    ip = int(np.argmax(smooth[2:-2])) + 2
+    eps_peak = float(grid[ip])
+    pre, post = grid <= eps_peak, grid > eps_peak
+    rref = ratio_on(grid, ref["curve"])
+
+    def pre_err(r):
+        return (float(np.sqrt(np.mean((r[pre] / rref[pre] - 1) ** 2))),
+                float(np.max(np.abs(r[pre] / rref[pre] - 1))))
+
+    def post_dev(r, m):
+        return float(np.sqrt(np.mean((r[post] - m[post]) ** 2))) if post.any() else 0.0
+
+    n = len(E)
+    loo = [post_dev(E[k], (E.sum(axis=0) - E[k]) / (n - 1)) for k in range(n)]
+    spread = max(loo)
+    floor = [pre_err(E[k]) for k in range(1, n)]   # perturbed members vs the unperturbed reference
+    res = {"prepared_sample": os.path.relpath(prep, ts.ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
+           "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_m": 1e-12,
+           "window_s": WINDOW, "eps_peak": eps_peak, "ratio_peak_ensemble_mean": float(smooth[ip]),
+           "strain_grid": [float(grid[0]), float(grid[-1]), 0.00025],
+           "ensemble_post_peak_spread_D": spread, "ensemble_member_D": loo,
+           "ensemble_pre_peak_floor_rms": [f[0] for f in floor],
+           "ensemble_pre_peak_floor_max": [f[1] for f in floor],
+           "ensemble_std_post_peak_mean": float(E[:, post].std(axis=0, ddof=1).mean()) if post.any() else 0.0,
+           "definitions": __doc__}
+
+    def entry(r):
+        st = r["run"] or {}
+        e = {"tag": r["tag"], "ok": r["ok"], "error": r["error"], "dt": r["vars"]["dt"],
+             "tdamp": r["vars"]["tdamp"], "skin": r["vars"]["skin"], "seed": r["vars"]["seed"],
+             "cpu_s": st.get("cpu_s"), "wall_s": st.get("loop"), "steps": st.get("steps"),
+             "neigh_builds": st.get("neigh_builds"), "sections": st.get("sections"),
+             "final": r["final"], "command": "cd bench && " + r["command"].replace(ts.ROOT + "/bench/", "")}
+        rr = ratio_on(grid, r["curve"]) if r["ok"] else None
+        if rr is not None:
+            e["pre_peak_rms"], e["pre_peak_max"] = pre_err(rr)
+            e["post_peak_D"] = post_dev(rr, mean)
+            e["within_1pct_pre"] = e["pre_peak_rms"] <= 0.01
+            e["within_spread_post"] = e["post_peak_D"] <= spread
+        return e
+
+    res["reference"] = entry(ref)
+    res["ensemble"] = [entry(r) for r in ens]
+    res["sweep"] = {m: [entry(r) for r in sweep[m]] for m in sweep}
+    res["skin"] = [entry(r) for r in skins]
+    tref = res["reference"]["cpu_s"] * dref   # cpu s x dt: the same for all dt if time ~ 1/dt
+    for m in sweep:
+        good = [e for e in res["sweep"][m] if e["ok"]]
+        fail = [e for e in res["sweep"][m] if not e["ok"]]
+        res["largest_dt_1pct_pre_peak_" + m] = max([e["dt"] for e in good if e.get("within_1pct_pre")] or [None], key=lambda x: x or 0)
+        res["largest_dt_within_spread_post_peak_" + m] = max([e["dt"] for e in good if e.get("within_spread_post")] or [None], key=lambda x: x or 0)
+        res["largest_dt_both_" + m] = max([e["dt"] for e in good if e.get("within_1pct_pre") and e.get("within_spread_post")] or [None], key=lambda x: x or 0)
+        res["largest_stable_dt_" + m] = max([e["dt"] for e in good] or [None], key=lambda x: x or 0)
+        res["first_failed_dt_" + m] = fail[0]["dt"] if fail else None
+        res["first_failure_" + m] = fail[0]["error"] if fail else None
+    # speed-up at the chosen dt against the paper's 1e-6 (literal), measured cpu time
+    base = [e for e in res["sweep"]["literal"] if e["dt"] == 1e-6 and e["ok"]]
+    best = res["largest_dt_both_stable"]
+    bst = [e for e in res["sweep"]["stable"] if e["dt"] == best]
+    if base and bst:
+        res["speedup_best_stable_vs_paper_dt_literal"] = base[0]["cpu_s"] / bst[0]["cpu_s"]
+    # Pareto front (time vs error) over every successful sweep point, both error measures
+    pts = [e for m in sweep for e in res["sweep"][m] if e["ok"] and "pre_peak_rms" in e]
+    for key in ("pre_peak_rms", "post_peak_D"):
+        front = []
+        for e in sorted(pts, key=lambda e: e["cpu_s"]):
+            if not front or e[key] < front[-1][key]:
+                front.append(e)
+        res["pareto_" + key] = [e["tag"] for e in front]
+    res["cpu_s_x_dt_reference"] = tref
+    return res
+
+
+def plot(res, path):
+    from benchlib import plt
+    p = plt()
+    fig, axs = p.subplots(1, 2, figsize=(10, 4))
+    sp = res["ensemble_post_peak_spread_D"]
+    for ax, key, lab in ((axs[0], "pre_peak_rms", "pre-peak RMS |r/r_ref - 1|"),
+                         (axs[1], "post_peak_D", "post-peak RMS (r - ensemble mean)")):
+        for m, mk in (("stable", "o"), ("literal", "s")):
+            pts = [e for e in res["sweep"][m] if e["ok"] and key in e]
+            ax.plot([e["cpu_s"] for e in pts], [max(e[key], 1e-6) for e in pts], mk + "-", label="tdamp " + m)
+            for e in pts:
+                ax.annotate("%g" % (e["dt"] * 1e6), (e["cpu_s"], max(e[key], 1e-6)), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points")
+        pts = [e for e in res["skin"] if e["ok"] and key in e]
+        ax.plot([e["cpu_s"] for e in pts], [e[key] for e in pts], "^", label="skin %s mm (dt %g us)" % (
+            ",".join("%g" % (e["skin"] * 1e3) for e in pts), pts[0]["dt"] * 1e6) if pts else "skin")
+        front = [e for m in res["sweep"] for e in res["sweep"][m] if e["tag"] in res["pareto_" + key]]
+        front.sort(key=lambda e: e["cpu_s"])
+        ax.plot([e["cpu_s"] for e in front], [max(e[key], 1e-6) for e in front], "k--", lw=0.8, label="Pareto front")
+        if key == "pre_peak_rms":
+            ax.axhline(0.01, color="r", lw=0.8, ls=":")
+            ax.text(ax.get_xlim()[1], 0.0105, "1 %", color="r", ha="right", fontsize=8)
+            fl = res["ensemble_pre_peak_floor_rms"]
+            if fl:
+                ax.axhspan(min(fl), max(fl), color="grey", alpha=0.2, label="ensemble (chaos floor)")
+        else:
+            ax.axhline(sp, color="r", lw=0.8, ls=":")
+            ax.text(ax.get_xlim()[1], sp * 1.03, "ensemble spread", color="r", ha="right", fontsize=8)
+        ax.set_xscale("log"); ax.set_yscale("log")
+        ax.set_xlabel("CPU time of the run (s), labels: dt in us"); ax.set_ylabel(lab)
+        ax.legend(fontsize=7)
+    fig.suptitle("run (c), %s to strain %g; peak at %.4f; reference dt %g s" % (
+        res["prepared_sample"].split("/")[-1], res["strain_max"], res["eps_peak"], res["dt_ref"]), fontsize=9)
+    fig.tight_layout(); fig.savefig(path, dpi=110)
+
+
+def plot_curves(res, prep, path):
+    from benchlib import plt
+    p = plt()
+    fig, ax = p.subplots(figsize=(7, 4))
+    for e in res["ensemble"]:
+        c = np.loadtxt(os.path.join(prep, "curve." + "acc." + e["tag"]))
+        ax.plot(c[:, 1], c[:, 3], color="grey", lw=0.7)
+    for m, col in (("stable", "C0"), ("literal", "C1")):
+        for e in res["sweep"][m]:
+            if e["ok"] and e["dt"] in (1e-6, 2e-6, 4e-6):
+                c = np.loadtxt(os.path.join(prep, "curve." + "acc." + e["tag"]))
+                ax.plot(c[:, 1], c[:, 3], color=col, lw=0.8, ls={1e-6: "-", 2e-6: "--", 4e-6: ":"}[e["dt"]],
+                        label="%s dt %g us" % (m, e["dt"] * 1e6))
+    ax.axvline(res["eps_peak"], color="k", lw=0.6, ls=":")
+    ax.set_xlabel("axial strain"); ax.set_ylabel("sigma / sigma0")
+    ax.set_title("grey: reference ensemble (dt %g s)" % res["dt_ref"], fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout(); fig.savefig(path, dpi=110)

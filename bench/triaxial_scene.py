@@ -1,0 +1,96 @@
+"""The triaxial scene of examples/triaxial for the benchmarks: initial data
+files (as examples/triaxial/gen.sh, with a seed) and the prepared state
+(examples/triaxial/in.prepare), kept in bench/build/tri-<scale>-s<seed>/."""
+import os, subprocess
+from benchlib import BUILD, ROOT, lammps
+
+PY = "/usr/bin/python3"
+TRI = os.path.join(ROOT, "examples", "triaxial")
+
+
+def scale_vars(scale):
+    v = {}
+    for line in open(os.path.join(TRI, "scale." + scale)):
+        w = line.split()
+        if len(w) >= 4 and w[0] == "variable":
+            v[w[1]] = w[3]
+    return float(v["s"]), int(v["Ngrains"])
+
+
+def prepared(scale="demo", seed=20051, np=1, log=print):
+    """directory with prep.restart / prep.vars of this scale and seed (made once)"""
+    out = os.path.join(BUILD, "tri-%s-s%d" % (scale, seed))
+    if os.path.exists(os.path.join(out, "prep.restart")):
+        return out
+    os.makedirs(out, exist_ok=True)
+    s, N = scale_vars(scale)
+    Rc, H = 10.5e-3 * s, 46e-3 * s
+    Rm, Hc = Rc + 0.5e-3, 3 * H
+    B, Z1 = 1.6 * Rm + 1e-3, 3 * H + 1e-3
+    box = "--box=%.10g,%.10g,%.10g,%.10g,%.10g,%.10g" % (-B, B, -B, B, -1e-3, Z1)
+    tools = os.path.join(ROOT, "tools")
+    if not os.path.exists(os.path.join(out, "data.grains")):
+        subprocess.check_call([PY, os.path.join(tools, "triaxial_sample.py"), "--grains", str(N),
+                               "--radius", repr(Rc), "--height", repr(Hc), box, "--seed", str(seed),
+                               "-o", os.path.join(out, "data.grains")], stdout=subprocess.DEVNULL)
+    if not os.path.exists(os.path.join(out, "data.membrane")):
+        subprocess.check_call([PY, os.path.join(tools, "membrane_lattice.py"), "--radius", repr(Rm),
+                               "--height", repr(H), "--grains-types", "1", box,
+                               "-o", os.path.join(out, "data.membrane")], stdout=subprocess.DEVNULL)
+    extra = {"maxrelax": 30000} if scale == "demo" else {}
+    log("  preparing the %s sample, seed %d (examples/triaxial/in.prepare, %d rank(s)) ..." % (scale, seed, np))
+    lammps(os.path.join(TRI, "in.prepare"), os.path.join(out, "log.prepare"), np=np, cwd=TRI,
+           variables=dict(scale=scale, out=out, **extra))
+    return out
+
+
+
+
+def compress(prep, name, np=1, nthreads=1, extra=None, **v):
+    """one run of bench/accuracy/in.compress from the prepared state in prep;
+    v: its -var options (dt, tdamp, skin, seed, strain_max, nprint, ...).
+    Returns a dict: ok, error (the LAMMPS ERROR line or the reason), run
+    (parse_runs of the timed run: loop, cpu_s, sections, neigh_builds),
+    final (strain, ratio, outside, atoms, ke), curve (list of rows:
+    step strain sigma ratio epsv tiltx tilty), log, command"""
+    import re
+    from benchlib import parse_runs
+    bench = os.path.dirname(os.path.abspath(__file__))
+    prep = os.path.abspath(prep)
+    log = os.path.join(prep, "log." + name)
+    cname = "curve." + name
+    for f in (log, os.path.join(prep, cname)):
+        if os.path.exists(f):
+            os.remove(f)
+    vv = dict(tri=TRI, out=prep, cname=cname, label=name)
+    vv.update(v)
+    cmd, t = lammps(os.path.join(bench, "accuracy", "in.compress"), log, np=np, nthreads=nthreads,
+                    variables=vv, cwd=prep, check=False, extra=extra)
+    res = {"name": name, "command": cmd, "log": os.path.relpath(log, ROOT), "vars": v, "ok": t >= 0}
+    txt = open(log, errors="replace").read() if os.path.exists(log) else ""
+    err = [l for l in txt.splitlines() if l.startswith("ERROR")]
+    res["error"] = err[0] if err else ("exit code %d" % -t if t < 0 else None)
+    runs = [r for r in parse_runs(log) if r["label"] == name] if txt else []
+    res["run"] = runs[-1] if runs else None
+    m = re.search(r"^COMPRESS \S+ done: strain (\S+) ratio (\S+) outside (\S+) atoms (\S+) ke (\S+)", txt, re.M)
+    res["final"] = dict(zip(("strain", "ratio", "outside", "atoms", "ke"), (float(x) for x in m.groups()))) if m else None
+    num = [l for l in txt.split("@BENCH")[-1].splitlines() if re.match(r"^\s*\d+\s", l) or l.startswith("COMPRESS")]
+    res["nan"] = any(re.search(r"\b(nan|inf)\b", l, re.I) for l in num)
+    cf = os.path.join(prep, cname)
+    rows = []
+    if os.path.exists(cf):
+        for line in open(cf):
+            if line.startswith("#"):
+                continue
+            w = line.split()
+            try:
+                rows.append([float(x) for x in w])
+            except ValueError:
+                rows.append([float("nan")] * len(w))
+    res["curve"] = rows
+    if any(x != x for r in rows for x in r):
+        res["nan"] = True
+    if res["ok"] and res["final"] and (res["final"]["outside"] > 0 or res["nan"]):
+        res["ok"] = False
+        res["error"] = "grains outside the membrane" if res["final"]["outside"] > 0 else "NaN in the output"
+    return res

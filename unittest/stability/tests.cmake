@@ -1,0 +1,26 @@
+# Run-away guard of the triaxial scene (examples/triaxial/in.guard) on a small
+# scene of 27 grains, two platens and a ring of nodes (in.guard_test): the
+# quiet scene runs through; each provoked run-away stops with the ERROR of
+# fix halt naming the guard, before a lost atom or a NaN.  About 1 s in all.
+set(_guard_dir ${CMAKE_CURRENT_LIST_DIR})
+set(_guard_args -var pdir ${CMAKE_SOURCE_DIR}/potentials -var tri ${CMAKE_SOURCE_DIR}/examples/triaxial
+  -in in.guard_test -log none -echo none)
+membrane_add_lmp_test(stability_guard_ok
+  COMMAND ${LMP} -var case ok ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
+  PASS_REGEX "GUARD_TEST done: case ok" FAIL_REGEX "ERROR|nan|Lost atoms" LABELS stability TIMEOUT 120)
+foreach(_case overlap speed platen escape)
+  membrane_add_lmp_test(stability_guard_${_case}
+    COMMAND ${LMP} -var case ${_case} ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
+    PASS_REGEX "ERROR: Fix halt condition for fix-id guard_${_case} met on step"
+    FAIL_REGEX "GUARD_TEST done|Lost atoms|[ (]nan[ )]" LABELS stability TIMEOUT 120)
+endforeach()
+# dt = 100 us: whichever guard fires first, it must be a guard (not lost atoms)
+membrane_add_lmp_test(stability_guard_runaway
+  COMMAND ${LMP} -var case runaway ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
+  PASS_REGEX "ERROR: Fix halt condition for fix-id guard_(overlap|platen|speed|escape) met on step"
+  FAIL_REGEX "GUARD_TEST done|Lost atoms|[ (]nan[ )]" LABELS stability TIMEOUT 120)
+# an inf velocity: guard_nan or LAMMPS's own non-numeric coordinates check
+membrane_add_lmp_test(stability_guard_nan
+  COMMAND ${LMP} -var case nan ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
+  PASS_REGEX "ERROR: Fix halt condition for fix-id guard_nan met on step|ERROR.*Non-numeric atom coords"
+  FAIL_REGEX "GUARD_TEST done|Lost atoms" LABELS stability TIMEOUT 120)
