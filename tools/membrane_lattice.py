@@ -124,6 +124,20 @@ def main(argv=None):
     p.add_argument("--info", action="store_true", help="print the lattice numbers to stderr")
     a = p.parse_args(argv)
 
+    for name in ("radius", "height", "spacing", "diameter", "density"):
+        if not getattr(a, name) > 0.0:    # also catches nan
+            p.error(f"--{name} must be > 0, got {getattr(a, name)}")
+    for name in ("ring_distance",):
+        if getattr(a, name) is not None and not getattr(a, name) > 0.0:
+            p.error(f"--{name.replace('_', '-')} must be > 0, got {getattr(a, name)}")
+    for name in ("atom_type", "bond_type", "atom_types", "bond_types", "molecule"):
+        if getattr(a, name) is not None and getattr(a, name) < 1:
+            p.error(f"--{name.replace('_', '-')} must be >= 1, got {getattr(a, name)}")
+    for name in ("grains_types", "id_offset"):
+        if getattr(a, name) < 0:
+            p.error(f"--{name.replace('_', '-')} must be >= 0, got {getattr(a, name)}")
+    if a.jitter < 0.0 or a.velocity_jitter < 0.0:
+        p.error("--jitter and --velocity-jitter must be >= 0")
     if a.grains_types and a.atom_type == 1:
         a.atom_type = a.grains_types + 1
     nring = a.nodes_per_ring or int(round(2.0 * math.pi * a.radius / a.spacing))
@@ -147,9 +161,16 @@ def main(argv=None):
     off = a.id_offset
 
     if a.box:
-        box = [float(b) for b in a.box.split(",")]
+        try:
+            box = [float(b) for b in a.box.split(",")]
+        except ValueError:
+            box = []
         if len(box) != 6:
-            p.error("--box needs 6 comma-separated numbers")
+            p.error(f"--box needs 6 comma-separated numbers, got '{a.box}'")
+        lo, hi = x.min(axis=0), x.max(axis=0)
+        if not all(box[2 * k] <= lo[k] and hi[k] < box[2 * k + 1] for k in range(3)):
+            p.error(f"--box does not contain the membrane (node centres span "
+                    f"{lo[0]:g}..{hi[0]:g} {lo[1]:g}..{hi[1]:g} {lo[2]:g}..{hi[2]:g})")
     else:
         m = a.radius + a.diameter
         box = [-m, m, -m, m, a.z0 - a.diameter, a.z0 + (rings - 1) * h + a.diameter]
@@ -165,7 +186,10 @@ def main(argv=None):
               f"ring chord {chord:.6g}, diagonal {diag:.6g}, height {(rings - 1) * h:.6g}, "
               f"enclosed volume {vol:.10g}", file=sys.stderr)
 
-    out = sys.stdout if a.output == "-" else open(a.output, "w")
+    try:
+        out = sys.stdout if a.output == "-" else open(a.output, "w")
+    except OSError as e:
+        p.error(f"cannot write {a.output}: {e.strerror}")
     w = out.write
     w(f"LAMMPS data file: cylindrical membrane, R={a.radius:g} spacing={a.spacing:g} "
       f"{nring} nodes/ring x {rings} rings (tools/membrane_lattice.py)\n\n")
