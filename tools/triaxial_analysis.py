@@ -13,16 +13,15 @@ there:
                     strain, grains coloured by rotational energy (log scale)
   analysis.json     numbers: f0, sigma0, peak ratio and its strain, values at
                     chosen strains, grains outside, band morphology
-Band morphology (per dump at the chosen strain): the grains with the highest
-rotational energy (top `--frac`, default 15 %) are fitted (i) by one plane
-(total least squares: normal = smallest principal axis) and (ii) by a pair of
-coaxial cones about the sample axis (z = z1 + t rho and z = z2 - t rho,
-each grain assigned to the nearer cone, alternating fits).  Reported: the
-plane's inclination from the horizontal, its rms distance (thickness =
-2 x rms / mean diameter), the cones' half-opening angle, their rms and
-thickness, the ratio rms_plane / rms_cones (>1: cones fit better), and the
-axisymmetry index A = |sum_i w_i exp(i phi_i)| / sum_i w_i of the azimuths of
-the band grains (0: axisymmetric, 1: all on one side).
+  band_X.png        the band grains (highest rotational energy) with the
+                    fitted plane (section along its dip) and cones (rho-z)
+Band morphology (per dump at the chosen strain): tools/triaxial_morphology.py
+(one plane vs a pair of coaxial cones fitted to the top `--frac` (15 %) of
+the grains by rotational energy; inclination, thickness in mean diameters,
+band contrast against uniformly spread points, axisymmetry index; its
+docstring defines every number).  The section is the vertical plane through
+the axis that contains the fitted plane's dip direction (the inclined band
+shows its true dip there), or `--azimuth` degrees.
 """
 import argparse
 import glob
@@ -30,11 +29,15 @@ import json
 import math
 import os
 import re
+import sys
 
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import triaxial_morphology as tm  # noqa: E402
 
 COLS = ["step", "strain", "sigma", "ratio", "epsv", "tx", "ty", "ncont", "nout", "rmaxn",
         "erot", "fring", "V"]
@@ -77,84 +80,73 @@ def read_dump(path):
     return {n: data[:, j] for j, n in enumerate(names)}
 
 
-def fit_plane(p, w):
-    c = np.average(p, axis=0, weights=w)
-    q = (p - c) * np.sqrt(w)[:, None]
-    _, _, vt = np.linalg.svd(q, full_matrices=False)
-    n = vt[2]
-    if n[2] < 0:
-        n = -n
-    d = (p - c) @ n
-    rms = math.sqrt(np.average(d ** 2, weights=w))
-    incl = math.degrees(math.acos(min(1.0, abs(n[2]))))
-    return {"normal": n.tolist(), "inclination_deg": incl, "rms": rms}
-
-
-def fit_cones(p, w, H):
-    rho = np.hypot(p[:, 0], p[:, 1])
-    z = p[:, 2]
-    best = None
-    for t0 in np.tan(np.radians(np.arange(10, 81, 5))):
-        # initial guess: upper cone opens downward from the top, lower upward
-        z1, z2, t = 0.25 * H, 0.75 * H, t0
-        for _ in range(30):
-            d1 = (z - (z1 + t * rho)) / math.sqrt(1 + t * t)
-            d2 = (z - (z2 - t * rho)) / math.sqrt(1 + t * t)
-            m = np.abs(d1) <= np.abs(d2)
-            # least squares in z1, z2, t: z = z1*m + z2*(1-m) + t*rho*(m - (1-m))
-            A = np.column_stack([m, ~m, rho * np.where(m, 1.0, -1.0)]).astype(float)
-            sw = np.sqrt(w)
-            sol, *_ = np.linalg.lstsq(A * sw[:, None], z * sw, rcond=None)
-            z1, z2, t = sol
-        d = np.where(m, d1, d2)
-        rms = math.sqrt(np.average(d ** 2, weights=w))
-        if best is None or rms < best["rms"]:
-            best = {"z1": z1, "z2": z2, "half_opening_deg": math.degrees(math.atan2(1.0, abs(t))),
-                    "slope_deg": math.degrees(math.atan(abs(t))), "rms": rms,
-                    "fraction_lower": float(np.mean(m))}
-    return best
-
-
 def morphology(dump, H, frac):
-    e = dump["c_erot"]
-    n = max(10, int(frac * e.size))
-    sel = np.argsort(-e)[:n]
-    p = np.column_stack([dump["x"][sel], dump["y"][sel], dump["z"][sel]])
-    w = np.ones(n)
-    dmean = 2 * np.mean(dump["radius"])
-    pl = fit_plane(p, w)
-    co = fit_cones(p, w, H)
-    phi = np.arctan2(p[:, 1], p[:, 0])
-    A = abs(np.sum(w * np.exp(1j * phi))) / np.sum(w)
-    return {"n_band": int(n), "plane": pl, "cones": co,
-            "plane_thickness_d": 2 * pl["rms"] / dmean,
-            "cones_thickness_d": 2 * co["rms"] / dmean,
-            "rms_plane_over_cones": pl["rms"] / co["rms"] if co["rms"] > 0 else None,
-            "axisymmetry_index": float(A)}
+    return tm.morphology(dump["x"], dump["y"], dump["z"], dump["radius"], dump["c_erot"], frac, H)
 
 
-def section(dump, path, title, slab):
-    y = dump["y"]
+def rotate(dump, azim_deg):
+    """coordinates in the vertical plane of azimuth azim (u) and across it (v)"""
+    a = math.radians(azim_deg)
+    u = dump["x"] * math.cos(a) + dump["y"] * math.sin(a)
+    v = -dump["x"] * math.sin(a) + dump["y"] * math.cos(a)
+    return u, v
+
+
+def section(dump, path, title, slab, azim=0.0):
+    xs, y = rotate(dump, azim)
     m = np.abs(y) < slab
     e = np.maximum(dump["c_erot"][m], 1e-30)
     fig, ax = plt.subplots(figsize=(4, 7))
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
     r = np.sqrt(np.maximum(dump["radius"][m] ** 2 - y[m] ** 2, 0))
-    pc = PatchCollection([Circle((x, z), rr) for x, z, rr in zip(dump["x"][m], dump["z"][m], r)],
-                         cmap="inferno")
+    pc = PatchCollection([Circle((x, z), rr) for x, z, rr in zip(xs[m], dump["z"][m], r)],
+                         cmap="Reds")
     le = np.log10(e)
     lo = np.percentile(np.log10(np.maximum(dump["c_erot"], 1e-30)), 5)
     pc.set_array(le)
     pc.set_clim(lo, le.max())
     ax.add_collection(pc)
-    ax.set_xlim(dump["x"].min() - 1e-3, dump["x"].max() + 1e-3)
+    ax.set_xlim(xs.min() - 1e-3, xs.max() + 1e-3)
     ax.set_ylim(dump["z"].min() - 1e-3, dump["z"].max() + 1e-3)
     ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
+    ax.set_xlabel("horizontal, azimuth %.0f deg (m)" % azim)
     ax.set_ylabel("z (m)")
     ax.set_title(title, fontsize=9)
     fig.colorbar(pc, ax=ax, label="log10 rotational energy (J)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def band_plot(dump, m, path, title):
+    sel, p = tm.band_grains(dump["x"], dump["y"], dump["z"], dump["c_erot"], m["frac"])
+    pl, co = m["plane"], m["cones"]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7, 5.5))
+    u, v = rotate({"x": p[:, 0], "y": p[:, 1]}, pl["dip_azimuth_deg"])
+    a1.scatter(u, p[:, 2], s=2, c="tab:red")
+    n = np.array(pl["normal"])
+    nh = math.hypot(n[0], n[1])
+    uu = np.linspace(u.min(), u.max(), 2)
+    if nh > 1e-12:   # z = c - (nh/nz) u along the dip direction
+        a1.plot(uu, pl["centre"][2] - nh / n[2] * uu, "k-", lw=1)
+    a1.set_aspect("equal")
+    a1.set_xlabel("along the dip (m)")
+    a1.set_ylabel("z (m)")
+    a1.set_title("plane: %.1f deg, %.1f d thick\ncontrast %.2f" % (
+        pl["inclination_deg"], m["plane_thickness_d"], m["contrast_plane"]), fontsize=8)
+    rho = np.hypot(p[:, 0], p[:, 1])
+    a2.scatter(rho, p[:, 2], s=2, c="tab:red")
+    rr = np.linspace(0, rho.max(), 2)
+    for k in ("1", "2"):
+        a2.plot(rr, co["z" + k] + co["t" + k] * rr, "k-", lw=1)
+    a2.set_ylim(a1.get_ylim())
+    a2.set_xlabel("rho (m)")
+    a2.set_title("cones: %.1f / %.1f deg, %.1f d thick\ncontrast %.2f" % (
+        co["inclination1_deg"], co["inclination2_deg"], m["cones_thickness_d"],
+        m["contrast_cones"]), fontsize=8)
+    fig.suptitle("%s\nbetter: %s (plane/cones %.2f), axisymmetry %.2f" % (
+        title, m["better"], m["plane_over_cones"], m["axisymmetry_index"]), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -165,6 +157,8 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--strain", type=float, default=0.10, help="strain of sections/morphology")
     ap.add_argument("--frac", type=float, default=0.15, help="fraction of band grains")
+    ap.add_argument("--azimuth", type=float, default=None,
+                    help="azimuth of the section plane (default: the band plane's dip)")
     ap.add_argument("--inset-max", type=float, default=None,
                     help="upper ratio of the inset (default: 1.5)")
     a = ap.parse_args()
@@ -238,10 +232,15 @@ def main():
         if os.path.exists(dp):
             d = read_dump(dp)
             H = H0 * (1 - a.strain) if H0 else d["z"].max()
-            r["morphology"] = morphology(d, H, a.frac)
+            m = morphology(d, H, a.frac)
+            r["morphology"] = m
+            az = a.azimuth if a.azimuth is not None else m["plane"]["dip_azimuth_deg"]
             section(d, os.path.join(od, f"section_{run}.png"),
-                    f"{LABEL.get(run, run)}, strain {a.strain:.2f}\nslab |y| < 0.5 d",
-                    slab=0.5 * 2 * np.mean(d["radius"]))
+                    f"{LABEL.get(run, run)}, strain {a.strain:.2f}\n"
+                    f"vertical section through the axis, slab 1 d", slab=0.5 * 2 * np.mean(d["radius"]),
+                    azim=az)
+            band_plot(d, m, os.path.join(od, f"band_{run}.png"),
+                      f"{LABEL.get(run, run)}, strain {a.strain:.2f}, top {100 * a.frac:.0f} % rotation")
         res["runs"][run] = r
     with open(os.path.join(od, "analysis.json"), "w") as f:
         json.dump(res, f, indent=1)

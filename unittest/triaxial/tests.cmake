@@ -7,3 +7,11 @@ membrane_add_lmp_test(triaxial_demo
   PASS_REGEX "PROGRESS run c: strain 0.1000 of 0.10, sigma/sigma0 [0-9.]+, eps_v [-0-9.e]+, outside \\(last window\\) 0,"
   FAIL_REGEX "ERROR|nan|Lost atoms" LABELS "triaxial;demo" TIMEOUT 1500)
 set_tests_properties(triaxial_demo PROPERTIES PROCESSORS 2)
+
+# The shear-band fitter of tools/triaxial_morphology.py on synthetic grain
+# sets (a plane band, a pair of coaxial cones, no band): model, inclination,
+# thickness, axisymmetry index (about 10 s).
+membrane_add_lmp_test(triaxial_morphology
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_morphology.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+  PASS_REGEX "Ran 3 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
