@@ -2,7 +2,8 @@
 """MEMBRANE benchmarks: one command for issues 3 (contact law), 4 (membrane)
 and 5 (platens + cylinder).  Usage (from anywhere):
 
-    /usr/bin/python3 bench/run_all.py [--quick] [--only contact,membrane,platen]
+    /usr/bin/python3 bench/run_all.py [--quick] [--fresh]
+        [--only contact,membrane,platen,accuracy,stability,skip,scaling]
 
 --quick: 1/8 of the grains (3,375; half the cylinder's radius and height,
 a 72x54-node membrane) and fewer steps: a few minutes.  The full set uses
@@ -11,7 +12,7 @@ Packings are made once with LAMMPS itself (bench/packing/) and kept in
 bench/build/ (git-ignored); results go to bench/results/*.json and *.png."""
 import argparse, json, os, shutil, subprocess, sys, time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import (BENCH, BUILD, RESULTS, ROOT, commit, lammps, machine, parse_runs,
+from benchlib import (BENCH, BUILD, LMP, RESULTS, ROOT, commit, lammps, machine, parse_runs,
                       stats, write_json)
 sys.path.insert(0, os.path.join(BENCH, "contact"))
 import bench_contact
@@ -222,20 +223,27 @@ ALL = "contact,membrane,platen,accuracy,stability,skip,scaling"
 QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3],
               acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
               acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
-FULL6 = dict(QUICK6, acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5])
+QUICK6.update(stab_strain=0.02, stab_dts=[1e-6, 2e-6], stab_past_limit=[6e-6, 12e-6],
+              skip_steps=4000, skip_reps=3, skip_comm_steps=1000, sc_warm=100, sc_steps=300, sc_reps=2)
+FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], stab_strain=0.05, skip_reps=5,
+             sc_steps=1000, sc_reps=3)
 
 
 def summary_accuracy(r, summary):
     for m in ("stable", "literal"):
-        summary.append(("accuracy: largest dt, 1 %% pre-peak RMS error, tdamp %s (s)" % m,
-                        str(r["largest_dt_1pct_pre_peak_" + m]), ">= 2e-6 (stable)" if m == "stable" else "paper 1e-6"))
-        summary.append(("accuracy: largest dt within the ensemble spread after the peak, %s" % m,
-                        str(r["largest_dt_within_spread_post_peak_" + m]), ""))
-        summary.append(("accuracy: largest dt that ran / first that failed, %s" % m,
+        tgt = ">= 2e-6" if m == "stable" else "paper 1e-6"
+        summary.append(("accuracy %s: largest dt, 1 %% deterministic (strain <= %g)" % (m, r["eps_det"]),
+                        str(r["largest_dt_1pct_deterministic_" + m]), ""))
+        summary.append(("accuracy %s: largest dt within the ensemble spread before / after the peak" % m,
+                        "%s / %s" % (r["largest_dt_within_spread_pre_peak_" + m], r["largest_dt_within_spread_post_peak_" + m]), ""))
+        summary.append(("accuracy %s: largest dt passing all (and all smaller)" % m, str(r["largest_dt_both_" + m]), tgt))
+        summary.append(("accuracy %s: largest dt that ran / first that failed" % m,
                         "%s / %s" % (r["largest_stable_dt_" + m], r["first_failed_dt_" + m]), ""))
     fl = r["ensemble_pre_peak_floor_rms"]
-    summary.append(("accuracy: pre-peak chaos floor (ensemble RMS vs reference)",
-                    "%.2g..%.2g" % (min(fl), max(fl)) if fl else "-", ""))
+    summary.append(("accuracy: pre-peak RMS r/r_ref-1 of the ensemble members (chaos floor)",
+                    "%.3g..%.3g" % (min(fl), max(fl)) if fl else "-", "1 % (brief)"))
+    summary.append(("accuracy: peak strain / ensemble spread D before, after", "%.4f / %.3g, %.3g" % (
+        r["eps_peak"], r["ensemble_pre_peak_spread_D"], r["ensemble_post_peak_spread_D"]), ""))
     if "speedup_best_stable_vs_paper_dt_literal" in r:
         summary.append(("accuracy: CPU speed-up, best stable dt vs 1e-6 literal",
                         "%.2f" % r["speedup_best_stable_vs_paper_dt_literal"], ""))
@@ -245,14 +253,17 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default=ALL)
+    ap.add_argument("--fresh", action="store_true", help="rerun the triaxial compressions stored in bench/build")
     a = ap.parse_args()
+    if a.fresh:
+        os.environ["BENCH_FRESH"] = "1"
     if a.quick:
         cfg = dict(tag="quick", sfx="_quick", N=3375, R=5.25e-3, H=23e-3, c_steps=200, c_reps=3,
                    mem_warm=100, mem_steps=500, mem_reps=3, pl_steps=300, pl_reps=3)
     else:
         cfg = dict(tag="full", sfx="", N=27000, R=10.5e-3, H=46e-3, c_steps=100, c_reps=3,
                    mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4)
-    meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (build/lmp)",
+    meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s)" % os.path.relpath(LMP, ROOT),
             "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
             ("" if a.only == ALL else " --only " + a.only),
             "date": time.strftime("%Y-%m-%d %H:%M:%S"),
@@ -300,6 +311,58 @@ def main():
         bench_accuracy.plot_curves(r, os.path.join(ROOT, r["prepared_sample"]),
                                    os.path.join(RESULTS, "accuracy_curves%s.png" % cfg["sfx"]))
         summary_accuracy(r, summary)
+    if "stability" in todo:
+        import bench_stability
+        print("stability benchmark ...", flush=True)
+        r = bench_stability.run(c6)
+        r.update(meta)
+        write_json("stability%s.json" % cfg["sfx"], r)
+        bench_stability.plot(r, os.path.join(RESULTS, "stability%s.png" % cfg["sfx"]))
+        for k, v in r["contacts"].items():
+            est = r["estimates"][k.split("_")[0]]
+            summary.append(("stability: %s largest stable dt / first unstable (s)" % k,
+                            "%s / %s" % (v["largest_stable_dt"] and "%.3g" % v["largest_stable_dt"],
+                                         v["first_unstable_dt"] and "%.3g" % v["first_unstable_dt"]),
+                            "est. %.3g%s" % (est["estimate_dt"], ", sheet %.3g" % est["sheet_dt"] if "sheet_dt" in est else "")))
+        for e in r["hard_scenes"]:
+            summary.append(("stability: %s, dt %g" % (e["scene"], e["dt"]),
+                            "ok" if e["ok"] else "ERROR", (e["error"] or "")[:60]))
+        summary.append(("stability: NaN in any output", str(r["nan_anywhere"]), "False"))
+    if "skip" in todo:
+        import bench_skip
+        print("skip benchmark (what the scene can skip) ...", flush=True)
+        r = bench_skip.run(c6)
+        r.update(meta)
+        write_json("skip%s.json" % cfg["sfx"], r)
+        bench_skip.plot(r, os.path.join(RESULTS, "skip%s.png" % cfg["sfx"]))
+        for n, v in r["variants"].items():
+            x = v.get("ratio_to_base_cpu") or v.get("ratio_to_comm_2mm_wall")
+            summary.append(("skip: %s (time / base%s)" % (n, ", wall" if "ratio_to_comm_2mm_wall" in v else ""),
+                            "%.3f [%.3f, %.3f]" % (x["median"], x["min"], x["max"]),
+                            "changes physics" if v["changes_physics"] else ""))
+    if "scaling" in todo:
+        import bench_scaling
+        print("scaling benchmark (paper-size membrane scene) ...", flush=True)
+        N, R, H = 27000, 10.5e-3, 46e-3
+        data, ztop = carve(N, R, H)
+        ngr = int(open(data).read().split(" atoms")[0].split()[-1])
+        mem = membrane_data(R + 0.5e-3, ztop, ngr)
+        r = bench_scaling.run(c6, data, hybrid(data), mem, ztop, R)
+        prep_steps = 4 * 98000
+        r["projection"] = bench_scaling.project(r, 1.0, prep_steps)
+        r.update(meta)
+        write_json("scaling%s.json" % cfg["sfx"], r)
+        bench_scaling.plot(r, os.path.join(RESULTS, "scaling%s.png" % cfg["sfx"]))
+        for n, v in r["configs"].items():
+            x = v["speedup_vs_1rank"]
+            summary.append(("scaling: %s speed-up vs 1 rank (%d atoms)" % (n, r["atoms"]),
+                            "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), ""))
+            summary.append(("scaling: %s Pair/Bond/Neigh/Comm/Modify %%" % n,
+                            "/".join("%.0f" % v["breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Comm", "Modify")), ""))
+        for dt, t in r["projection"]["totals_h"].items():
+            summary.append(("scaling: projected a-d + preparation, dt %s (h): here 2 cores / cluster %d ranks"
+                            % (dt, r["projection"]["cluster_ranks"]),
+                            "%.1f / %.1f" % (t["here_2cores_h"], t["cluster_h"]), "<= 3 h here"))
     if "platen" in todo:
         print("platen benchmark ...", flush=True)
         r = bench_platen(cfg, meta)

@@ -46,24 +46,33 @@ def prepared(scale="demo", seed=20051, np=1, log=print):
 
 
 
-def compress(prep, name, np=1, nthreads=1, extra=None, **v):
+def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     """one run of bench/accuracy/in.compress from the prepared state in prep;
     v: its -var options (dt, tdamp, skin, seed, strain_max, nprint, ...).
     Returns a dict: ok, error (the LAMMPS ERROR line or the reason), run
     (parse_runs of the timed run: loop, cpu_s, sections, neigh_builds),
     final (strain, ratio, outside, atoms, ke), curve (list of rows:
-    step strain sigma ratio epsv tiltx tilty), log, command"""
+    step strain sigma ratio epsv tiltx tilty), log, command.
+    A run with the same options as a stored one (log.<name>.json) is not
+    repeated unless BENCH_FRESH=1 (run_all.py --fresh)."""
     import re
     from benchlib import parse_runs
     bench = os.path.dirname(os.path.abspath(__file__))
     prep = os.path.abspath(prep)
     log = os.path.join(prep, "log." + name)
     cname = "curve." + name
+    vv = dict(tri=TRI, out=prep, cname=cname, label=name)
+    vv.update(v)
+    cache = log + ".json"
+    key = [np, nthreads, extra, sorted((k, str(x)) for k, x in vv.items())]
+    if reuse and os.environ.get("BENCH_FRESH") != "1" and os.path.exists(cache):
+        import json
+        old = json.load(open(cache))
+        if old.get("key") == json.loads(json.dumps(key)):
+            return old["res"]
     for f in (log, os.path.join(prep, cname)):
         if os.path.exists(f):
             os.remove(f)
-    vv = dict(tri=TRI, out=prep, cname=cname, label=name)
-    vv.update(v)
     cmd, t = lammps(os.path.join(bench, "accuracy", "in.compress"), log, np=np, nthreads=nthreads,
                     variables=vv, cwd=prep, check=False, extra=extra)
     res = {"name": name, "command": cmd, "log": os.path.relpath(log, ROOT), "vars": v, "ok": t >= 0}
@@ -93,4 +102,6 @@ def compress(prep, name, np=1, nthreads=1, extra=None, **v):
     if res["ok"] and res["final"] and (res["final"]["outside"] > 0 or res["nan"]):
         res["ok"] = False
         res["error"] = "grains outside the membrane" if res["final"]["outside"] > 0 else "NaN in the output"
+    import json
+    json.dump({"key": key, "res": res}, open(cache, "w"))
     return res

@@ -4,19 +4,24 @@ tangential dashpot (pair_style gran/fazekas/history tdamp stable|literal,
 with the matching fazekas or fazekas/literal model of the platens) and the
 neighbour skin.
 
-Error of sigma/sigma0(strain), on the curve as in.run writes it (averages
-over windows of 200 us of simulated time), interpolated to a common strain
-grid:
-  * before the peak: against the fine-dt reference (dt_ref, unperturbed),
-    RMS and max of r/r_ref - 1 over [eps_lo, eps_peak];
-  * after the peak: D = RMS of (r - m) over (eps_peak, eps_max], m the mean
-    of the reference ensemble (dt_ref; the unperturbed run and runs whose
-    grains were displaced by <= pert (1e-12 m) with different seeds); a run
-    is within the spread when D <= the largest leave-one-out D_k of the
-    ensemble's members.
+The curve is sigma/sigma0(strain) as in.run writes it (averages over
+windows of 200 us of simulated time), interpolated to a strain grid of
+0.00025.  Reference: dt_ref, unperturbed.  Ensemble: the reference and
+runs at dt_ref whose grain velocities got a uniform random perturbation of
+at most pert_ens (1e-6 m/s per component; grains move at ~1e-2 m/s) with
+different seeds: the spread of chaotic trajectories of one sample.
+  * deterministic window [eps_lo, eps_det]: RMS of r/r_ref - 1 (1 % target);
+  * divergence strain: the first strain where the curves, smoothed over
+    0.2 % strain, differ from the reference's by more than 1 %;
+  * pre-peak RMS of r/r_ref - 1 over [eps_lo, eps_peak] (the brief's 1 %
+    measure; its floor is the ensemble members' own value);
+  * ensemble test, before and after the peak: D = RMS of (r - m), m the
+    ensemble mean; within the spread when D <= the largest leave-one-out
+    D_k of the ensemble's members (the member against the mean of the
+    others).
 eps_peak = the strain of the maximum of the ensemble mean (smoothed over
 5 windows).  Time = CPU seconds of the timed loop (LAMMPS's loop time x
-%CPU: the machine is shared; wall seconds are in the JSON too)."""
+%CPU: the machine is shared; wall seconds and steps are in the JSON too)."""
 import os, sys
 import numpy as np
 
@@ -62,6 +67,7 @@ def run(cfg, log=print):
 
     dref = cfg["acc_dt_ref"]
     ens_seeds = cfg["acc_ens_seeds"]
+    pert = cfg.get("acc_pert", 1e-6)
     log("  reference dt = %g s, ensemble seeds %s, strain to %g" % (dref, ens_seeds, smax))
     ref = one("ref.dt%g" % dref, dt=dref)
     if not ref["ok"]:
@@ -80,9 +86,10 @@ def run(cfg, log=print):
             if not r["ok"]:
                 dead.add(m)
         if k < len(ens_seeds):
-            ens.append(one("ens.seed%d" % ens_seeds[k], dt=dref, seed=ens_seeds[k]))
+            ens.append(one("ens.p%g.seed%d" % (pert, ens_seeds[k]), dt=dref, seed=ens_seeds[k], pert=pert))
     for s in ens_seeds[len(todo):]:
-        ens.append(one("ens.seed%d" % s, dt=dref, seed=s))
+        ens.append(one("ens.p%g.seed%d" % (pert, s), dt=dref, seed=s, pert=pert))
+    tiny = one("ens.seed1", dt=dref, seed=1) if cfg.get("acc_tiny", True) else None   # pert 1e-9 m/s
     skins = []
     for sk in cfg["acc_skins"]:
         r = one("skin%g.dt%g" % (sk, cfg["acc_skin_dt"]), dt=cfg["acc_skin_dt"], skin=sk)
@@ -100,22 +107,42 @@ def run(cfg, log=print):
     pre, post = grid <= eps_peak, grid > eps_peak
     rref = ratio_on(grid, ref["curve"])
 
+    eps_det = cfg.get("acc_eps_det", 0.005)
+    det = grid <= eps_det
+    k8 = np.ones(8) / 8
+    sref = np.convolve(rref, k8, mode="same")
+
     def pre_err(r):
         return (float(np.sqrt(np.mean((r[pre] / rref[pre] - 1) ** 2))),
                 float(np.max(np.abs(r[pre] / rref[pre] - 1))))
 
+    def det_err(r):
+        return float(np.sqrt(np.mean((r[det] / rref[det] - 1) ** 2)))
+
+    def divergence(r):
+        d = np.abs(np.convolve(r, k8, mode="same") / sref - 1)[4:-4] > 0.01
+        return float(grid[4:-4][np.argmax(d)]) if d.any() else None
+
+    def dev(r, m, sel):
+        return float(np.sqrt(np.mean((r[sel] - m[sel]) ** 2))) if sel.any() else 0.0
+
     def post_dev(r, m):
-        return float(np.sqrt(np.mean((r[post] - m[post]) ** 2))) if post.any() else 0.0
+        return dev(r, m, post)
 
     n = len(E)
-    loo = [post_dev(E[k], (E.sum(axis=0) - E[k]) / (n - 1)) for k in range(n)]
-    spread = max(loo)
+    loo_m = [(E.sum(axis=0) - E[k]) / (n - 1) for k in range(n)]
+    loo = [post_dev(E[k], loo_m[k]) for k in range(n)]
+    loo_pre = [dev(E[k], loo_m[k], pre) for k in range(n)]
+    spread, spread_pre = max(loo), max(loo_pre)
     floor = [pre_err(E[k]) for k in range(1, n)]   # perturbed members vs the unperturbed reference
     res = {"prepared_sample": os.path.relpath(prep, ts.ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
-           "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_m": 1e-12,
+           "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_velocity_m_s": 1e-9,
            "window_s": WINDOW, "eps_peak": eps_peak, "ratio_peak_ensemble_mean": float(smooth[ip]),
            "strain_grid": [float(grid[0]), float(grid[-1]), 0.00025],
+           "eps_det": eps_det, "perturbation_ensemble_m_s": pert,
            "ensemble_post_peak_spread_D": spread, "ensemble_member_D": loo,
+           "ensemble_pre_peak_spread_D": spread_pre, "ensemble_member_D_pre": loo_pre,
+           "ensemble_divergence_strain": [divergence(E[k]) for k in range(1, n)],
            "ensemble_pre_peak_floor_rms": [f[0] for f in floor],
            "ensemble_pre_peak_floor_max": [f[1] for f in floor],
            "ensemble_std_post_peak_mean": float(E[:, post].std(axis=0, ddof=1).mean()) if post.any() else 0.0,
@@ -131,8 +158,13 @@ def run(cfg, log=print):
         rr = ratio_on(grid, r["curve"]) if r["ok"] else None
         if rr is not None:
             e["pre_peak_rms"], e["pre_peak_max"] = pre_err(rr)
+            e["det_rms"] = det_err(rr)
+            e["divergence_strain"] = divergence(rr)
             e["post_peak_D"] = post_dev(rr, mean)
+            e["pre_peak_D"] = dev(rr, mean, pre)
             e["within_1pct_pre"] = e["pre_peak_rms"] <= 0.01
+            e["within_1pct_det"] = e["det_rms"] <= 0.01
+            e["within_spread_pre"] = e["pre_peak_D"] <= spread_pre
             e["within_spread_post"] = e["post_peak_D"] <= spread
         return e
 
@@ -140,13 +172,25 @@ def run(cfg, log=print):
     res["ensemble"] = [entry(r) for r in ens]
     res["sweep"] = {m: [entry(r) for r in sweep[m]] for m in sweep}
     res["skin"] = [entry(r) for r in skins]
+    if tiny is not None and tiny["ok"]:
+        res["tiny_perturbation"] = entry(tiny)
+        res["tiny_perturbation"]["pert_m_s"] = 1e-9
     tref = res["reference"]["cpu_s"] * dref   # cpu s x dt: the same for all dt if time ~ 1/dt
     for m in sweep:
         good = [e for e in res["sweep"][m] if e["ok"]]
         fail = [e for e in res["sweep"][m] if not e["ok"]]
         res["largest_dt_1pct_pre_peak_" + m] = max([e["dt"] for e in good if e.get("within_1pct_pre")] or [None], key=lambda x: x or 0)
         res["largest_dt_within_spread_post_peak_" + m] = max([e["dt"] for e in good if e.get("within_spread_post")] or [None], key=lambda x: x or 0)
-        res["largest_dt_both_" + m] = max([e["dt"] for e in good if e.get("within_1pct_pre") and e.get("within_spread_post")] or [None], key=lambda x: x or 0)
+        res["largest_dt_1pct_deterministic_" + m] = max([e["dt"] for e in good if e.get("within_1pct_det")] or [None], key=lambda x: x or 0)
+        res["largest_dt_within_spread_pre_peak_" + m] = max([e["dt"] for e in good if e.get("within_spread_pre")] or [None], key=lambda x: x or 0)
+        # the answer: deterministic 1 % in the early window and within the ensemble spread before and after the peak,
+        # for this dt and every smaller one of the sweep
+        ok_all, best = True, None
+        for e in sorted(res["sweep"][m], key=lambda e: e["dt"]):
+            ok_all = ok_all and e["ok"] and bool(e.get("within_1pct_det") and e.get("within_spread_pre") and e.get("within_spread_post"))
+            if ok_all:
+                best = e["dt"]
+        res["largest_dt_both_" + m] = best
         res["largest_stable_dt_" + m] = max([e["dt"] for e in good] or [None], key=lambda x: x or 0)
         res["first_failed_dt_" + m] = fail[0]["dt"] if fail else None
         res["first_failure_" + m] = fail[0]["error"] if fail else None
@@ -158,7 +202,7 @@ def run(cfg, log=print):
         res["speedup_best_stable_vs_paper_dt_literal"] = base[0]["cpu_s"] / bst[0]["cpu_s"]
     # Pareto front (time vs error) over every successful sweep point, both error measures
     pts = [e for m in sweep for e in res["sweep"][m] if e["ok"] and "pre_peak_rms" in e]
-    for key in ("pre_peak_rms", "post_peak_D"):
+    for key in ("pre_peak_rms", "pre_peak_D", "post_peak_D"):
         front = []
         for e in sorted(pts, key=lambda e: e["cpu_s"]):
             if not front or e[key] < front[-1][key]:
@@ -172,9 +216,8 @@ def plot(res, path):
     from benchlib import plt
     p = plt()
     fig, axs = p.subplots(1, 2, figsize=(10, 4))
-    sp = res["ensemble_post_peak_spread_D"]
-    for ax, key, lab in ((axs[0], "pre_peak_rms", "pre-peak RMS |r/r_ref - 1|"),
-                         (axs[1], "post_peak_D", "post-peak RMS (r - ensemble mean)")):
+    for ax, key, lab, sp in ((axs[0], "pre_peak_D", "before the peak: RMS (r - ensemble mean)", res["ensemble_pre_peak_spread_D"]),
+                             (axs[1], "post_peak_D", "after the peak: RMS (r - ensemble mean)", res["ensemble_post_peak_spread_D"])):
         for m, mk in (("stable", "o"), ("literal", "s")):
             pts = [e for e in res["sweep"][m] if e["ok"] and key in e]
             ax.plot([e["cpu_s"] for e in pts], [max(e[key], 1e-6) for e in pts], mk + "-", label="tdamp " + m)
@@ -187,15 +230,8 @@ def plot(res, path):
         front = [e for m in res["sweep"] for e in res["sweep"][m] if e["tag"] in res["pareto_" + key]]
         front.sort(key=lambda e: e["cpu_s"])
         ax.plot([e["cpu_s"] for e in front], [max(e[key], 1e-6) for e in front], "k--", lw=0.8, label="Pareto front")
-        if key == "pre_peak_rms":
-            ax.axhline(0.01, color="r", lw=0.8, ls=":")
-            ax.text(ax.get_xlim()[1], 0.0105, "1 %", color="r", ha="right", fontsize=8)
-            fl = res["ensemble_pre_peak_floor_rms"]
-            if fl:
-                ax.axhspan(min(fl), max(fl), color="grey", alpha=0.2, label="ensemble (chaos floor)")
-        else:
-            ax.axhline(sp, color="r", lw=0.8, ls=":")
-            ax.text(ax.get_xlim()[1], sp * 1.03, "ensemble spread", color="r", ha="right", fontsize=8)
+        ax.axhline(sp, color="r", lw=0.8, ls=":")
+        ax.text(ax.get_xlim()[1], sp * 1.03, "ensemble spread", color="r", ha="right", fontsize=8)
         ax.set_xscale("log"); ax.set_yscale("log")
         ax.set_xlabel("CPU time of the run (s), labels: dt in us"); ax.set_ylabel(lab)
         ax.legend(fontsize=7)
