@@ -96,7 +96,9 @@ def section(dump, path, title, slab, azim=0.0):
     xs, y = rotate(dump, azim)
     m = np.abs(y) < slab
     e = np.maximum(dump["c_erot"][m], 1e-30)
-    fig, ax = plt.subplots(figsize=(4, 7))
+    w = xs.max() - xs.min() + 2e-3
+    h = dump["z"].max() - dump["z"].min() + 2e-3
+    fig, ax = plt.subplots(figsize=(4.2, min(9.0, 1.6 + 3.0 * h / w)))
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
     r = np.sqrt(np.maximum(dump["radius"][m] ** 2 - y[m] ** 2, 0))
@@ -113,7 +115,7 @@ def section(dump, path, title, slab, azim=0.0):
     ax.set_xlabel("horizontal, azimuth %.0f deg (m)" % azim)
     ax.set_ylabel("z (m)")
     ax.set_title(title, fontsize=9)
-    fig.colorbar(pc, ax=ax, label="log10 rotational energy (J)")
+    fig.colorbar(pc, ax=ax, label="log10 rotational energy (J)", shrink=0.7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -237,7 +239,7 @@ def main():
             az = a.azimuth if a.azimuth is not None else m["plane"]["dip_azimuth_deg"]
             section(d, os.path.join(od, f"section_{run}.png"),
                     f"{LABEL.get(run, run)}, strain {a.strain:.2f}\n"
-                    f"vertical section through the axis, slab 1 d", slab=0.5 * 2 * np.mean(d["radius"]),
+                    f"section through the axis, slab 1 d", slab=0.5 * 2 * np.mean(d["radius"]),
                     azim=az)
             band_plot(d, m, os.path.join(od, f"band_{run}.png"),
                       f"{LABEL.get(run, run)}, strain {a.strain:.2f}, top {100 * a.frac:.0f} % rotation")

@@ -1,12 +1,12 @@
 #!/bin/bash
 # Writes the initial data files of a scale into out-$scale/ (used by run.sh):
-#   bash gen.sh demo|small|paper [python]
+#   bash gen.sh demo|small|paper [python] [output folder, default out-$scale]
 set -e
 scale=${1:-demo}
 py=${2:-/usr/bin/python3}
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools
-out=$here/out-$scale
+out=${3:-$here/out-$scale}
 mkdir -p "$out"
 s=$(awk '$2=="s"{print $4}' "$here/scale.$scale")
 N=$(awk '$2=="Ngrains"{print $4}' "$here/scale.$scale")

@@ -4,8 +4,12 @@
 #   bash examples/triaxial/run.sh small [/path/to/lmp]   preparation + runs a-d to 25 %
 #   bash examples/triaxial/run.sh paper [/path/to/lmp]   preparation + runs a-d to 25 %
 # Environment: NP (MPI ranks, 2), PY (python with numpy+matplotlib, /usr/bin/python3),
-# RUNS (override the list of runs), STRAIN (override the final strain).
+# RUNS (override the list of runs), STRAIN (override the final strain),
+# OUT (output folder, default examples/triaxial/out-<scale>).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
+# Started again it goes on: the preparation from out-<scale>/prep.stage, each run
+# from its restart (delete out-<scale>/ to start over).  For runs of hours in the
+# background (niced, frozen input copies, numbered logs) use background.sh.
 set -e
 scale=${1:-demo}
 lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
@@ -14,23 +18,24 @@ NP=${NP:-2}
 PY=${PY:-/usr/bin/python3}
 case $scale in
   demo)  runs=${RUNS:-c};       strain=${STRAIN:-0.10}; extra="-var maxrelax 30000" ;;
-  small) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
+  small) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="-var maxrelax 60000" ;;
   paper) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
   *) echo "scale must be demo, small or paper"; exit 1 ;;
 esac
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
-out=$here/out-$scale
+out=${OUT:-$here/out-$scale}
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
 cd "$here"
 t0=$(date +%s)
-bash gen.sh $scale $PY
+bash gen.sh $scale $PY "$out"
 if [ ! -f "$out/prep.restart" ]; then
-  mpirun -np $NP "$lmp" -var scale $scale $extra -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare"
+  mpirun -np $NP "$lmp" -var scale $scale -var out "$out" $extra -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare"
 fi
 grep '^PREP' "$out/log.prepare" || true
 t1=$(date +%s)
 for r in $runs; do
-  mpirun -np $NP "$lmp" -var scale $scale -var run $r -var strain_max $strain -in in.run \
+  mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var run $r -var strain_max $strain -in in.run \
       -log "$out/log.run_$r" > "$out/screen.run_$r"
   grep '^PROGRESS' "$out/log.run_$r" | tail -1
 done

@@ -1,8 +1,11 @@
 # The README's demo: preparation + run (c) to 10 % strain at the demo scale,
 # as `tools/setup.sh demo` runs it (about 4 minutes on 2 cores); passes when
 # run (c) reaches 10 % with no grain outside the membrane, no error, no NaN.
+# It runs in a fresh folder of the build tree (OUT), so that neither an
+# earlier demo in examples/triaxial/out-demo (whose finished run would print
+# no PROGRESS line) nor an earlier test changes what is tested.
 membrane_add_lmp_test(triaxial_demo
-  COMMAND bash ${CMAKE_SOURCE_DIR}/examples/triaxial/run.sh demo ${LMP}
+  COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-demo && OUT=${CMAKE_BINARY_DIR}/triaxial-demo bash ${CMAKE_SOURCE_DIR}/examples/triaxial/run.sh demo ${LMP}"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/triaxial
   PASS_REGEX "PROGRESS run c: strain 0.1000 of 0.10, sigma/sigma0 [0-9.]+, eps_v [-0-9.e]+, outside \\(last window\\) 0,"
   FAIL_REGEX "ERROR|nan|Lost atoms" LABELS "triaxial;demo" TIMEOUT 1500)
