@@ -220,7 +220,7 @@ def bench_platen(cfg, meta):
 
 ALL = "contact,membrane,platen,accuracy,stability,skip,scaling"
 # issue 6 parts (demo scale in --quick; the full set adds the small sample)
-QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3],
+QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3], acc_pert=1e-4, acc_pert_tight=1e-6,
               acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
               acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
 QUICK6.update(stab_strain=0.02, stab_dts=[1e-6, 2e-6], stab_past_limit=[6e-6, 12e-6],

@@ -8,8 +8,13 @@ The curve is sigma/sigma0(strain) as in.run writes it (averages over
 windows of 200 us of simulated time), interpolated to a strain grid of
 0.00025.  Reference: dt_ref, unperturbed.  Ensemble: the reference and
 runs at dt_ref whose grain velocities got a uniform random perturbation of
-at most pert_ens (1e-6 m/s per component; grains move at ~1e-2 m/s) with
-different seeds: the spread of chaotic trajectories of one sample.
+at most pert_ens (1e-4 m/s per component: half the preparation's
+relaxation tolerance v_tol = 2e-4 m/s, i.e. the same prepared state; the
+grains move at up to 2e-2 m/s) with different seeds: the spread of chaotic
+trajectories of one sample.  Smaller perturbations (1e-6, 1e-9 m/s) keep
+the runs correlated longer than a change of dt does (their divergence
+strains are in the JSON), so they understate the spread a dt change must
+be compared with.
   * deterministic window [eps_lo, eps_det]: RMS of r/r_ref - 1 (1 % target);
   * divergence strain: the first strain where the curves, smoothed over
     0.2 % strain, differ from the reference's by more than 1 %;
@@ -90,6 +95,8 @@ def run(cfg, log=print):
     for s in ens_seeds[len(todo):]:
         ens.append(one("ens.p%g.seed%d" % (pert, s), dt=dref, seed=s, pert=pert))
     tiny = one("ens.seed1", dt=dref, seed=1) if cfg.get("acc_tiny", True) else None   # pert 1e-9 m/s
+    ptight = cfg.get("acc_pert_tight")
+    tight = [one("ens.p%g.seed%d" % (ptight, s), dt=dref, seed=s, pert=ptight) for s in ens_seeds] if ptight else []
     skins = []
     for sk in cfg["acc_skins"]:
         r = one("skin%g.dt%g" % (sk, cfg["acc_skin_dt"]), dt=cfg["acc_skin_dt"], skin=sk)
@@ -172,6 +179,8 @@ def run(cfg, log=print):
     res["ensemble"] = [entry(r) for r in ens]
     res["sweep"] = {m: [entry(r) for r in sweep[m]] for m in sweep}
     res["skin"] = [entry(r) for r in skins]
+    if tight:
+        res["tight_ensemble"] = {"pert_m_s": ptight, "members": [entry(r) for r in tight]}
     if tiny is not None and tiny["ok"]:
         res["tiny_perturbation"] = entry(tiny)
         res["tiny_perturbation"]["pert_m_s"] = 1e-9

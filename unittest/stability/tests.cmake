@@ -8,7 +8,7 @@ set(_guard_args -var pdir ${CMAKE_SOURCE_DIR}/potentials -var tri ${CMAKE_SOURCE
 membrane_add_lmp_test(stability_guard_ok
   COMMAND ${LMP} -var case ok ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
   PASS_REGEX "GUARD_TEST done: case ok" FAIL_REGEX "ERROR|nan|Lost atoms" LABELS stability TIMEOUT 120)
-foreach(_case overlap speed platen escape)
+foreach(_case overlap speed platen escape dt)
   membrane_add_lmp_test(stability_guard_${_case}
     COMMAND ${LMP} -var case ${_case} ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
     PASS_REGEX "ERROR: Fix halt condition for fix-id guard_${_case} met on step"
