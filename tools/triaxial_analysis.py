@@ -11,8 +11,10 @@ there:
   tilt.png          tilt angles of the upper platen (degrees)
   section_X.png     vertical cross section through the axis at the chosen
                     strain, grains coloured by rotational energy (log scale)
-  analysis.json     numbers: f0, sigma0, peak ratio and its strain, values at
-                    chosen strains, grains outside, band morphology
+  analysis.json     numbers: f0, sigma0, peak ratio and its strain (searched
+                    from 0.5 % strain on, after the start transient), largest
+                    tilt, values at chosen strains, grains outside, band
+                    morphology
   band_X.png        the band grains (highest rotational energy) with the
                     fitted plane (section along its dip) and cones (rho-z)
 Band morphology (per dump at the chosen strain): tools/triaxial_morphology.py
@@ -39,6 +41,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import triaxial_morphology as tm  # noqa: E402
 
+PEAK_FROM = 0.005   # strain from which the peak ratio is searched
 COLS = ["step", "strain", "sigma", "ratio", "epsv", "tx", "ty", "ncont", "nout", "rmaxn",
         "erot", "fring", "V"]
 LABEL = {"a": "(a) $u_0$, tilt free", "b": "(b) $u_0$, tilt frozen",
@@ -220,9 +223,14 @@ def main():
 
     H0 = pv.get("H0", None)
     for run, c in curves.items():
-        i = int(np.argmax(c["ratio"]))
+        # the peak after the start transient (the platen goes from rest to
+        # its velocity in one step: a spike within the first 0.2 %)
+        late = np.flatnonzero(c["strain"] >= PEAK_FROM)
+        i = int(late[np.argmax(c["ratio"][late])]) if late.size else int(np.argmax(c["ratio"]))
+        tilt = np.degrees(np.hypot(c["tx"], c["ty"]))
         r = {"strain_reached": float(c["strain"].max()),
              "peak_ratio": float(c["ratio"][i]), "peak_strain": float(c["strain"][i]),
+             "tilt_max_deg": float(tilt.max()),
              "grains_outside_max": float(c["nout"].max()),
              "tilt_final_deg": [float(np.degrees(c["tx"][-1])), float(np.degrees(c["ty"][-1]))]}
         for s in (0.01, 0.02, 0.05, 0.10, 0.15, 0.20, 0.25):
