@@ -9,15 +9,23 @@
 #   MEMBRANE_SANITIZERS     -fsanitize= list (default: address,undefined)
 #   MEMBRANE_JOBS           parallel compile jobs (default: 2)
 #   MEMBRANE_TEST_AREAS     test areas to build (default: all)
+#   MEMBRANE_SANITIZE_SCOPE package (default) | all  -- see below
 #   SANITIZE_CTEST_ARGS     extra ctest arguments (e.g. "-R membrane")
 #
-# LAMMPS is built in $CACHE/build/sanitize-<key> (key: the sanitizer list,
-# the compiler and the LAMMPS options of tools/lammps-build.sh), never in the
-# keyed release builds, and the package sources are symlinked into it so a
-# later call recompiles only what changed.  ccache is used, but every object
-# differs from the release build's (other flags), so the first build is a
-# full LAMMPS build (~15-25 min of CPU on 2 cores).  Run it at low priority:
-#   nice -n 10 bash tools/sanitize.sh > sanitize.log 2>&1 &
+# LAMMPS is built in $CACHE/build/sanitize-<scope>-<key> (key: scope,
+# sanitizer list, compiler and the LAMMPS options of tools/lammps-build.sh),
+# never in the keyed release builds; the package sources are symlinked into
+# it, so a later call recompiles only what changed.  Scopes:
+#   package  the MEMBRANE sources, the tests and the plugin are instrumented,
+#            LAMMPS's own objects are the release ones (ccache hits: minutes);
+#            the sanitizer runtime is linked into liblammps/lmp, so ASan's
+#            allocator puts redzones around every heap block (LAMMPS's too)
+#            and every access made by MEMBRANE code is checked, but accesses
+#            made by LAMMPS's own code are not;
+#   all      everything instrumented at -O1 -g: a full LAMMPS build without
+#            ccache hits (~15-25 min of CPU on 2 cores, far more on a loaded
+#            machine).
+# Run it at low priority:  nice -n 10 bash tools/sanitize.sh > sanitize.log 2>&1 &
 #
 # Tests left out (they cannot run or add nothing under the sanitizers):
 #   foundation_plugin_load      loads the plugin into an uninstrumented LAMMPS
@@ -37,20 +45,27 @@ CACHE=${MEMBRANE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane}
 DIR=${MEMBRANE_SANITIZE_DIR:-$HERE/build-sanitize}
 SAN=${MEMBRANE_SANITIZERS:-address,undefined}
 JOBS=${MEMBRANE_JOBS:-2}
+SCOPE=${MEMBRANE_SANITIZE_SCOPE:-package}
 SANFLAGS="-fsanitize=$SAN -fno-omit-frame-pointer -g"
 t0=$(date +%s)
 stamp() { echo "sanitize: [$(( $(date +%s) - t0 )) s] $*"; }
 
 SRC=$("$HERE/tools/fetch-lammps.sh")
-# the release options (one place: tools/lammps-build.sh), built with -O1 -g
-OPTS=$(sed -n '/^OPTS=(/,/)/p' "$HERE/tools/lammps-build.sh" | tr -d '()' | sed 's/^OPTS=//' \
-       | sed 's/CMAKE_BUILD_TYPE=Release/CMAKE_BUILD_TYPE=RelWithDebInfo/')
-KEY=$(printf '%s\n' "$SAN" $OPTS "$SRC" "$(c++ --version | head -1)" | sha256sum | cut -c1-10)
-LBD=$CACHE/build/sanitize-$KEY
+OPTS=$(sed -n '/^OPTS=(/,/)/p' "$HERE/tools/lammps-build.sh" | tr -d '()' | sed 's/^OPTS=//')
+if [ "$SCOPE" = all ]; then
+  # everything instrumented, at -O1 -g (a full LAMMPS build: no ccache hits)
+  OPTS=$(echo "$OPTS" | sed 's/CMAKE_BUILD_TYPE=Release/CMAKE_BUILD_TYPE=RelWithDebInfo/')
+  OPTS="$OPTS -D CMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1\ -g\ -DNDEBUG -D CMAKE_C_FLAGS_RELWITHDEBINFO=-O1\ -g\ -DNDEBUG"
+  OPTS="$OPTS -D CMAKE_CXX_FLAGS=-fsanitize=$SAN\ -fno-omit-frame-pointer\ -g -D CMAKE_C_FLAGS=-fsanitize=$SAN\ -fno-omit-frame-pointer\ -g"
+elif [ "$SCOPE" != package ]; then
+  echo "sanitize: MEMBRANE_SANITIZE_SCOPE must be package or all" >&2; exit 2
+fi
+KEY=$(printf '%s\n' "$SCOPE" "$SAN" $OPTS "$SRC" "$(c++ --version | head -1)" | sha256sum | cut -c1-10)
+LBD=$CACHE/build/sanitize-$SCOPE-$KEY
 export CCACHE_DIR=$CACHE/ccache CCACHE_BASEDIR=$CACHE CCACHE_NOHASHDIR=1
 
 if [ "$WHAT" != test ]; then
-  stamp "LAMMPS + MEMBRANE with -fsanitize=$SAN in $LBD"
+  stamp "LAMMPS + MEMBRANE (sanitizers: $SCOPE) in $LBD"
   mkdir -p "$LBD/membrane/MEMBRANE"
   exec 9> "$LBD/.lock"
   flock 9
@@ -60,14 +75,27 @@ if [ "$WHAT" != test ]; then
     ln -sfn "$f" "$LBD/membrane/MEMBRANE/$(basename "$f")"
   done
   cp "$HERE/cmake/membrane-in-lammps.cmake" "$LBD/membrane/"
+  # the package's hook, then (deferred, after it) the sanitizer flags on the
+  # package's sources and the sanitizer runtime on the lammps target (and so on lmp)
+  cat > "$LBD/membrane/sanitize-hook.cmake" <<HOOK
+include(\${CMAKE_CURRENT_LIST_DIR}/membrane-in-lammps.cmake)
+function(membrane_sanitize_attach)
+  if(NOT "$SCOPE" STREQUAL "package")
+    return()
+  endif()
+  file(GLOB _s \${MEMBRANE_PACKAGE_DIR}/[^.]*.cpp)
+  set_source_files_properties(\${_s} PROPERTIES COMPILE_OPTIONS "-fsanitize=$SAN;-fno-omit-frame-pointer;-g")
+  target_link_options(lammps PUBLIC "-fsanitize=$SAN")
+  message(STATUS "MEMBRANE: -fsanitize=$SAN on the package sources")
+endfunction()
+cmake_language(DEFER CALL membrane_sanitize_attach)
+HOOK
   if [ ! -f "$LBD/CMakeCache.txt" ]; then
     # shellcheck disable=SC2086
-    (cd "$LBD" && cmake -S "$SRC/cmake" -B . $OPTS -D PKG_KSPACE=OFF \
-        -D CMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -D CMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
-        -D CMAKE_CXX_FLAGS="$SANFLAGS" -D CMAKE_C_FLAGS="$SANFLAGS" \
-        -D CMAKE_EXE_LINKER_FLAGS="-fsanitize=$SAN" -D CMAKE_SHARED_LINKER_FLAGS="-fsanitize=$SAN" \
+    (cd "$LBD" && eval cmake -S "$SRC/cmake" -B . $OPTS -D PKG_KSPACE=OFF \
+        -D CMAKE_EXE_LINKER_FLAGS=-fsanitize=$SAN -D CMAKE_SHARED_LINKER_FLAGS=-fsanitize=$SAN \
         -D CMAKE_CXX_COMPILER_LAUNCHER=ccache -D CMAKE_C_COMPILER_LAUNCHER=ccache \
-        -D CMAKE_PROJECT_lammps_INCLUDE="$LBD/membrane/membrane-in-lammps.cmake" \
+        -D CMAKE_PROJECT_lammps_INCLUDE="$LBD/membrane/sanitize-hook.cmake" \
         -D MEMBRANE_PACKAGE_DIR="$LBD/membrane/MEMBRANE" > cmake-configure.log 2>&1) \
       || { tail -30 "$LBD/cmake-configure.log" >&2; exit 1; }
   fi

@@ -14,3 +14,38 @@ set_tests_properties(hardening_bad_input PROPERTIES ENVIRONMENT "${MEMBRANE_TEST
   TIMEOUT 600 LABELS "hardening;np1")
 set_tests_properties(hardening_bad_input_np2 PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
   TIMEOUT 600 LABELS "hardening;np2" PROCESSORS 2)
+
+# whole scene (in.scene: demo-scale triaxial cell with every stateful fix):
+# restart = continuous run bitwise (1 rank: write_restart between runs;
+# 2 ranks: the restart command inside a run), write_data/read_data (what it
+# carries, and the continuation without history-dependent forces), rank
+# invariance 1/2/4 ranks and comm_style tiled + fix balance rcb within the
+# round-off envelope of a 1-ulp-scale perturbation
+set(_scene ${MEMBRANE_PYTHON} ${_hdir}/run_scene.py --lmp ${LMP} --source ${CMAKE_SOURCE_DIR}
+  --mpiexec ${MPIEXEC_BIN})
+add_test(NAME hardening_restart_np1 COMMAND ${_scene} restart --np 1 --how write_restart,restart_cmd)
+add_test(NAME hardening_restart_np2 COMMAND ${_scene} restart --np 2 --how write_restart,restart_cmd --n1 1000 --n2 1000)
+add_test(NAME hardening_data_np1 COMMAND ${_scene} data --np 1)
+add_test(NAME hardening_ranks COMMAND ${_scene} ranks --nps 1,2,4 --tiled --n1 1000 --n2 1000)
+set_tests_properties(hardening_restart_np1 hardening_data_np1 PROPERTIES
+  ENVIRONMENT "${MEMBRANE_TEST_ENV}" TIMEOUT 900 LABELS "hardening;np1")
+set_tests_properties(hardening_restart_np2 PROPERTIES
+  ENVIRONMENT "${MEMBRANE_TEST_ENV}" TIMEOUT 900 LABELS "hardening;np2" PROCESSORS 2)
+set_tests_properties(hardening_ranks PROPERTIES
+  ENVIRONMENT "${MEMBRANE_TEST_ENV}" TIMEOUT 1200 LABELS "hardening;np4" PROCESSORS 4)
+
+# valgrind (memcheck) on a short scene: 60 steps with write_restart and
+# write_data, then 30 steps read back from the restart; any invalid access or
+# use of uninitialised memory fails (Open MPI's own reports are suppressed
+# with its shipped suppression file)
+find_program(MEMBRANE_VALGRIND valgrind)
+if(MEMBRANE_VALGRIND)
+  add_test(NAME hardening_valgrind
+    COMMAND ${MEMBRANE_PYTHON} ${_hdir}/run_valgrind.py --valgrind ${MEMBRANE_VALGRIND}
+            --lmp ${LMP} --source ${CMAKE_SOURCE_DIR})
+  set_tests_properties(hardening_valgrind PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
+    TIMEOUT 900 LABELS "hardening;valgrind;np1")
+else()
+  message(WARNING "MEMBRANE: valgrind not found, hardening_valgrind is not registered "
+    "(apt-get install valgrind)")
+endif()
