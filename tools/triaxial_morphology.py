@@ -21,7 +21,8 @@ cones   a pair of coaxial cones about the sample axis, in the (rho, z)
         either sign, so apex up or down); every grain belongs to the nearer
         cone (perpendicular distance |z - z_k - t_k rho| / sqrt(1 + t_k^2)),
         fitted by alternating assignment and least squares in z from
-        several starts; |t_k| <= tan(MAX_CONE_DEG = 75 degrees) (steeper
+        108 starts (ranked by the median distance), the 6 best of them
+        trimmed (below) and the best kept; |t_k| <= tan(MAX_CONE_DEG = 75 degrees) (steeper
         "cones" are coaxial cylinders, which fit any band grains as well as
         they fit noise); inclination of cone k = atan|t_k| from the
         horizontal.
@@ -58,6 +59,7 @@ import math
 import numpy as np
 
 KEEP = 0.85
+CONE_STARTS = 6
 BAND_CONTRAST = 0.6
 MAX_CONE_DEG = 75.0
 TRIM_PASSES = 4
@@ -90,10 +92,11 @@ def cone_dist(p, co):
     return np.where(np.abs(d1) <= np.abs(d2), d1, d2)
 
 
-def trimmed(fit, dist, p, w):
-    """fit all band grains, then refit to the KEEP fraction nearest to the
-    model (TRIM_PASSES passes; fit(q, w, prev) starts from prev)"""
-    res = fit(p, w, None)
+def trimmed(fit, dist, p, w, res=None):
+    """fit all band grains (or start from res), then refit to the KEEP
+    fraction nearest to the model (TRIM_PASSES passes; fit(q, w, prev)
+    starts from prev)"""
+    res = fit(p, w, None) if res is None else res
     keep = np.ones(len(p), dtype=bool)
     for _ in range(TRIM_PASSES):
         d = np.abs(dist(p, res))
@@ -112,21 +115,23 @@ def _cone_dist(rho, z, z0, t):
     return (z - z0 - t * rho) / math.sqrt(1.0 + t * t)
 
 
-def fit_cones(p, w=None, H=None, iters=40, init=None):
+def fit_cones(p, w=None, H=None, iters=40, init=None, top=1):
     """pair of coaxial cones (lines in the rho-z half-plane), see module doc;
-    init: a previous result to start from (one start instead of the grid)"""
+    init: a previous result to start from (one start instead of the grid);
+    the starts are ranked by the median distance of all points; top > 1
+    returns the list of the best `top` (distinct) solutions"""
     w = np.ones(len(p)) if w is None else w
     rho = np.hypot(p[:, 0], p[:, 1])
     z = p[:, 2]
     H = float(z.max() - z.min()) if H is None else H
     zmin = float(z.min())
-    best = None
+    sols = []
     if init is not None:
         starts = [(init["z1"], init["t1"], init["z2"], init["t2"])]
     else:
         slopes = np.tan(np.radians([-70, -50, -30, 30, 50, 70]))
         starts = [(zmin + f1 * H, t1s, zmin + f2 * H, t2s) for t1s in slopes for t2s in slopes
-                  for f1, f2 in ((0.25, 0.75), (0.1, 0.9))]
+                  for f1, f2 in ((0.25, 0.75), (0.1, 0.9), (0.5, 0.5))]
     for z1, t1, z2, t2 in starts:
         m_old = None
         for _ in range(iters):
@@ -138,18 +143,27 @@ def fit_cones(p, w=None, H=None, iters=40, init=None):
             if m_old is not None and np.array_equal(m, m_old):
                 break
             m_old = m
-            # vertical least squares per cone, then corrected to the
-            # perpendicular (orthogonal regression in rho-z)
+            # least squares in z per cone (see fit_plane)
             z1, t1 = _line(rho[m], z[m], w[m])
             z2, t2 = _line(rho[~m], z[~m], w[~m])
         d1 = _cone_dist(rho, z, z1, t1)
         d2 = _cone_dist(rho, z, z2, t2)
         m = np.abs(d1) <= np.abs(d2)
         d = np.where(m, d1, d2)
-        rms = math.sqrt(np.average(d ** 2, weights=w))
-        if best is None or rms < best["rms"] - 1e-15:
-            best = {"z1": float(z1), "t1": float(t1), "z2": float(z2), "t2": float(t2),
-                    "rms": rms, "fraction_cone1": float(np.mean(m))}
+        sols.append({"z1": float(z1), "t1": float(t1), "z2": float(z2), "t2": float(t2),
+                     "rms": math.sqrt(np.average(d ** 2, weights=w)),
+                     "median": float(np.median(np.abs(d))), "fraction_cone1": float(np.mean(m))})
+    sols.sort(key=lambda c: c["median"])
+    out = []
+    for c in sols:
+        if all(abs(c["median"] - o["median"]) > 1e-12 for o in out):
+            out.append(_cone_finish(c, rho))
+        if len(out) == top:
+            break
+    return out if top > 1 else out[0]
+
+
+def _cone_finish(best, rho):
     # order: cone 1 is the one whose wall crossing (rho = max) is lower
     R = float(rho.max())
     if best["z1"] + best["t1"] * R > best["z2"] + best["t2"] * R:
@@ -198,7 +212,10 @@ def band_grains(x, y, z, erot, frac):
 
 def _fit_both(p, w, H):
     pl = trimmed(lambda q, ww, prev: fit_plane(q, ww), plane_dist, p, w)
-    co = trimmed(lambda q, ww, prev: fit_cones(q, ww, H, init=prev), cone_dist, p, w)
+    # cones: the trimming from each of the best CONE_STARTS solutions of the grid
+    cf = lambda q, ww, prev: fit_cones(q, ww, H, init=prev)  # noqa: E731
+    cands = [trimmed(cf, cone_dist, p, w, c) for c in fit_cones(p, w, H, top=CONE_STARTS)]
+    co = min(cands, key=lambda c: c["median_all"])
     return pl, co
 
 
