@@ -14,7 +14,9 @@ there:
   analysis.json     numbers: f0, sigma0, peak ratio and its strain (searched
                     from 0.5 % strain on, after the start transient), largest
                     tilt, values at chosen strains, grains outside, band
-                    morphology
+                    morphology; for a tilted platen the azimuth of its
+                    normal and its angle to the band plane's normal (as
+                    axes, 0-90 degrees) at the section strain
   band_X.png        the band grains (highest rotational energy) with the
                     fitted plane (section along its dip) and cones (rho-z)
 Band morphology (per dump at the chosen strain): tools/triaxial_morphology.py
@@ -182,15 +184,21 @@ def main():
         ax.plot(c["strain"], c["ratio"], label=LABEL.get(run, run), lw=1)
     ax.set_xlabel("axial strain")
     ax.set_ylabel(r"$\sigma/\sigma_0$")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="upper right")
     if curves:
-        ins = ax.inset_axes([0.12, 0.55, 0.38, 0.38])
+        # main axes from 0 (the curves lie in the upper half, the inset and
+        # the legend below them); the start transient is allowed to leave it
+        top = max(float(np.max(c["ratio"][c["strain"] >= PEAK_FROM])) if np.any(c["strain"] >= PEAK_FROM)
+                  else float(np.max(c["ratio"])) for c in curves.values())
+        ax.set_ylim(0, 1.25 * top)
+        ax.set_xlim(0, None)
+        ins = ax.inset_axes([0.45, 0.1, 0.5, 0.33])
         for run, c in curves.items():
             ins.plot(c["strain"], c["ratio"], lw=0.8)
         smax = max(c["strain"].max() for c in curves.values())
         ins.set_xlim(0, min(0.02, smax))
-        ins.set_ylim(0, a.inset_max or 1.5 * max(1.0, min(
-            np.interp(min(0.02, smax), c["strain"], c["ratio"]) for c in curves.values())))
+        ins.set_ylim(0, a.inset_max or 1.1 * top)
+        ins.axhline(1.0, color="k", lw=0.4, ls=":")
         ins.tick_params(labelsize=6)
         ins.set_title("low strain", fontsize=7)
     fig.tight_layout()
@@ -244,6 +252,16 @@ def main():
             H = H0 * (1 - a.strain) if H0 else d["z"].max()
             m = morphology(d, H, a.frac)
             r["morphology"] = m
+            # platen normal at that strain: u_x ~ tan(ty), u_y ~ -tan(tx) (fix platen)
+            tx = float(np.interp(a.strain, c["strain"], c["tx"]))
+            ty = float(np.interp(a.strain, c["strain"], c["ty"]))
+            if math.hypot(tx, ty) > math.radians(0.5):
+                taz = math.degrees(math.atan2(-math.tan(tx), math.tan(ty)))
+                r["tilt_azimuth_deg"] = taz
+                # angle between the platen normal's and the band normal's
+                # horizontal directions, as axes (0: the same vertical plane)
+                dd = abs((taz - m["plane"]["dip_azimuth_deg"]) % 180.0)
+                r["tilt_vs_band_deg"] = min(dd, 180.0 - dd)
             az = a.azimuth if a.azimuth is not None else m["plane"]["dip_azimuth_deg"]
             section(d, os.path.join(od, f"section_{run}.png"),
                     f"{LABEL.get(run, run)}, strain {a.strain:.2f}\n"
