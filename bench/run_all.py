@@ -224,8 +224,8 @@ QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3], acc_
               acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
               acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
 QUICK6.update(stab_strain=0.02, stab_dts=[1e-6, 2e-6], stab_past_limit=[6e-6, 12e-6],
-              skip_steps=4000, skip_reps=3, skip_comm_steps=1000, sc_warm=100, sc_steps=300, sc_reps=2)
-FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], stab_strain=0.05, skip_reps=5,
+              skip_chunk=500, skip_rounds=8, sc_warm=100, sc_steps=300, sc_reps=2)
+FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], stab_strain=0.05, skip_rounds=16,
              sc_steps=1000, sc_reps=3)
 
 
@@ -335,10 +335,11 @@ def main():
         r.update(meta)
         write_json("skip%s.json" % cfg["sfx"], r)
         bench_skip.plot(r, os.path.join(RESULTS, "skip%s.png" % cfg["sfx"]))
+        summary.append(("skip: base breakdown Pair/Bond/Neigh/Modify %",
+                        "/".join("%.0f" % r["base_breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Modify")), ""))
         for n, v in r["variants"].items():
-            x = v.get("ratio_to_base_cpu") or v.get("ratio_to_comm_2mm_wall")
-            summary.append(("skip: %s (time / base%s)" % (n, ", wall" if "ratio_to_comm_2mm_wall" in v else ""),
-                            "%.3f [%.3f, %.3f]" % (x["median"], x["min"], x["max"]),
+            x = v["ratio_to_base_wall"]
+            summary.append(("skip: %s (loop time / base)" % n, "%.3f [%.3f, %.3f]" % (x["median"], x["min"], x["max"]),
                             "changes physics" if v["changes_physics"] else ""))
     if "scaling" in todo:
         import bench_scaling

@@ -11,22 +11,21 @@ Reported: loop wall time, speed-up against 1 rank, LAMMPS's timing
 breakdown (Pair, Bond, Neigh, Comm, Modify, Other) and a projection of the
 four paper-scale runs (a-d to 25 % strain) and the preparation.
 
-Projection model (written down, not fitted beyond what is stated):
-  time = steps x t_step(P)
-  steps of a run = 0.25 H0 / (u dt), H0 = 46 mm, u = u0 (a, b) or 2 u0 (c, d)
-  t_step(1) = the measured 1-rank step time of this scene (the triaxial
-     compression has the same bodies; its fixes cost more: the measured
-     demo-scale Modify share is applied as a factor, see 'modify_factor')
-  here:      t_step(2) measured (2 ranks, or 1 x 2 threads, the faster)
-  cluster:   Amdahl with the serial fraction s from the measured 2-rank
-     speed-up S2 (s = 2/S2 - 1, clipped to [0.02, 1]): t(P) = t(1) (s + (1-s)/P),
-     P up to N_atoms/2000 (LAMMPS's granular styles keep ~80 % parallel
-     efficiency down to a few thousand atoms per rank; below that
-     communication dominates); the 2-rank number on this shared 2-core
-     machine is dominated by contention, so the cluster column is an
-     upper bound of the run time only as good as that s.
-  preparation: prep_steps (the demo's preparation steps x the height ratio
-     4: the contraction and relaxations scale with the column's height)."""
+Projection model (written down; the efficiencies are assumptions):
+  time = steps x t_step
+  steps of a run = 0.25 H0 / (u dt), H0 = 46 mm, u = u0 (a, b) or 2 u0 (c, d);
+     preparation: prep_steps (the demo's 98,000 steps x 4, the height ratio:
+     contraction and relaxations scale with the column's height) x 1e-6/dt
+  t_step = one core's time per step of this scene at 1 rank: the smallest
+     loop time x %CPU / steps of the repetitions (the CPU time the run got
+     on the shared machine), x modify_factor (1.0: in.run's extra fixes,
+     the sealed rings and the curve, act on 276 ring nodes and a few
+     globals)
+  here, 2 cores: t_step / (2 e2), e2 = 0.9 assumed
+  cluster: t_step / (P ecl), P = atoms / 2000 ranks, ecl = 0.8 assumed
+  The measured 2-rank and 1 x 2-thread speed-ups are reported; on this
+  2-core machine shared with other jobs (load average ~7) both were below
+  1, so they cannot calibrate the model."""
 import os, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -68,29 +67,34 @@ def run(cfg, data, hdata, mem, ztop, R, log=print):
     return res
 
 
-def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6)):
+def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000):
+    """projection of the four paper-scale runs and the preparation (model in
+    the module's docstring); returns the table"""
     H0, u0 = 46e-3, 1e-2
-    t1 = res["configs"]["1 rank"]["ms_per_step"]["median"] * 1e-3 * modify_factor
-    best2 = min(res["configs"]["2 ranks"]["ms_per_step"]["median"], res["configs"]["1 rank x 2 threads"]["ms_per_step"]["median"]) * 1e-3 * modify_factor
-    S2 = t1 / best2
-    s = min(1.0, max(0.02, 2.0 / S2 - 1.0)) if S2 > 0 else 1.0
+    one = res["configs"]["1 rank"]
+    cpu = [l * c / 100.0 for l, c in zip(one["loop_s"]["values"], one["cpu_percent"])]
+    t1 = min(cpu) / res["steps"] * modify_factor          # s of one core per step
     N = res["atoms"]
-    Pmax = max(2, int(N / 2000))
+    P = max(2, int(N / atoms_per_rank))
     rows = []
     for dt in dts:
         for run, u in (("a", u0), ("b", u0), ("c", 2 * u0), ("d", 2 * u0), ("prep", None)):
             steps = prep_steps * (1e-6 / dt) if run == "prep" else 0.25 * H0 / (u * dt)
             rows.append({"dt": dt, "run": run, "steps": steps,
-                         "here_1rank_h": steps * t1 / 3600, "here_2cores_h": steps * best2 / 3600,
-                         "cluster_P": Pmax, "cluster_h": steps * t1 * (s + (1 - s) / Pmax) / 3600,
-                         "cluster_16_h": steps * t1 * (s + (1 - s) / 16) / 3600})
+                         "here_1core_h": steps * t1 / 3600, "here_2cores_h": steps * t1 / (2 * e2) / 3600,
+                         "cluster_P": P, "cluster_h": steps * t1 / (P * ecl) / 3600})
     tot = {}
     for dt in dts:
         sel = [r for r in rows if r["dt"] == dt]
-        tot[str(dt)] = {k: sum(r[k] for r in sel) for k in ("here_1rank_h", "here_2cores_h", "cluster_h", "cluster_16_h")}
-    return {"t_step_1rank_s": t1, "t_step_2cores_s": best2, "speedup_2cores": S2, "serial_fraction": s,
-            "modify_factor": modify_factor, "prep_steps_at_1e-6": prep_steps, "cluster_ranks": Pmax,
-            "rows": rows, "totals_h": tot}
+        tot[str(dt)] = {k: sum(r[k] for r in sel) for k in ("here_1core_h", "here_2cores_h", "cluster_h")}
+    S2 = {n: res["configs"][n]["speedup_vs_1rank"]["median"] for n in ("2 ranks", "1 rank x 2 threads")}
+    return {"t_step_1core_s": t1, "t_step_1core_from": "min over repetitions of loop time x %CPU / steps (1 rank)",
+            "measured_speedup_2cores": S2,
+            "efficiency_2cores_assumed": e2, "efficiency_cluster_assumed": ecl, "cluster_ranks": P,
+            "atoms_per_rank": atoms_per_rank, "modify_factor": modify_factor,
+            "prep_steps_at_1e-6": prep_steps, "rows": rows, "totals_h": tot,
+            "note": "the measured 2-rank and 2-thread speed-ups (< 1) are dominated by the other jobs on this "
+                    "2-core machine and are not used; the efficiencies are assumptions"}
 
 
 def plot(res, path):
@@ -112,8 +116,9 @@ def plot(res, path):
         for j, (dt, mk) in enumerate(((1e-6, "o"), (2e-6, "s"))):
             rows = [r for r in pr["rows"] if r["dt"] == dt]
             x = range(len(rows))
-            axs[1].plot(x, [r["here_2cores_h"] for r in rows], mk + "-", label="here, 2 cores, dt %g" % dt)
-            axs[1].plot(x, [r["cluster_h"] for r in rows], mk + "--", label="cluster %d ranks, dt %g" % (pr["cluster_ranks"], dt))
+            axs[1].plot(x, [r["here_1core_h"] for r in rows], mk + ":", label="here, 1 core, dt %g" % dt)
+            axs[1].plot(x, [r["here_2cores_h"] for r in rows], mk + "-", label="here, 2 cores (e=%.1f), dt %g" % (pr["efficiency_2cores_assumed"], dt))
+            axs[1].plot(x, [r["cluster_h"] for r in rows], mk + "--", label="cluster %d ranks (e=%.1f), dt %g" % (pr["cluster_ranks"], pr["efficiency_cluster_assumed"], dt))
         axs[1].set_xticks(range(5)); axs[1].set_xticklabels(["a", "b", "c", "d", "prep"])
         axs[1].axhline(1, color="grey", lw=0.6, ls=":")
         axs[1].set_yscale("log"); axs[1].set_ylabel("projected hours")
