@@ -16,7 +16,9 @@ there:
                     tilt, values at chosen strains, grains outside, band
                     morphology; for a tilted platen the azimuth of its
                     normal and its angle to the band plane's normal (as
-                    axes, 0-90 degrees) at the section strain
+                    axes, 0-90 degrees) at the section strain; for each
+                    pair of runs the largest and mean relative difference of
+                    sigma/sigma0 (smoothed over 0.5 %) up to 15 % strain
   band_X.png        the band grains (highest rotational energy) with the
                     fitted plane (section along its dip) and cones (rho-z)
 Band morphology (per dump at the chosen strain): tools/triaxial_morphology.py
@@ -124,6 +126,34 @@ def section(dump, path, title, slab, azim=0.0):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def smoothed(c, grid, width=0.005):
+    """sigma/sigma0 averaged over a strain window of `width` around each grid point"""
+    s, r = c["strain"], c["ratio"]
+    cs = np.concatenate([[0.0], np.cumsum(r)])
+    lo = np.searchsorted(s, grid - width / 2)
+    hi = np.searchsorted(s, grid + width / 2)
+    return (cs[hi] - cs[lo]) / np.maximum(hi - lo, 1)
+
+
+def compare_runs(curves, upto=0.15):
+    """for each pair of runs: the largest and the mean relative difference of
+    their sigma/sigma0 curves, smoothed over 0.5 % strain, from 0.5 % to
+    min(upto, the strain both reached)"""
+    out = {}
+    keys = sorted(curves)
+    for i, p in enumerate(keys):
+        for q in keys[i + 1:]:
+            smax = min(upto, curves[p]["strain"].max(), curves[q]["strain"].max()) - 0.0025
+            if smax <= PEAK_FROM:
+                continue
+            g = np.linspace(PEAK_FROM, smax, 200)
+            a, b = smoothed(curves[p], g), smoothed(curves[q], g)
+            rel = np.abs(a - b) / (0.5 * (a + b))
+            out[p + q] = {"upto": float(smax + 0.0025), "max_rel_diff": float(rel.max()),
+                          "mean_rel_diff": float(rel.mean()), "at_max": float(g[np.argmax(rel)])}
+    return out
 
 
 def band_plot(dump, m, path, title):
@@ -270,6 +300,7 @@ def main():
             band_plot(d, m, os.path.join(od, f"band_{run}.png"),
                       f"{LABEL.get(run, run)}, strain {a.strain:.2f}, top {100 * a.frac:.0f} % rotation")
         res["runs"][run] = r
+    res["pairs"] = compare_runs(curves)
     with open(os.path.join(od, "analysis.json"), "w") as f:
         json.dump(res, f, indent=1)
     print(json.dumps(res, indent=1))
