@@ -29,6 +29,7 @@ action () {
 
 # no dependency beyond MOLECULE (bonds)
 action membrane_contact.h
+action membrane_compile.h
 action bond_membrane.cpp
 action bond_membrane.h
 action fix_membrane_pressure.cpp

@@ -36,6 +36,8 @@
    membrane between the two platen planes.
 ------------------------------------------------------------------------- */
 
+#include "membrane_compile.h"    // first: applies to all code below
+
 #include "fix_membrane_pressure.h"
 
 #include "atom.h"

@@ -14,6 +14,8 @@
    Contributing author: MEMBRANE developers
 ------------------------------------------------------------------------- */
 
+#include "membrane_compile.h"    // first: applies to all code below
+
 #include "pair_gran_fazekas_history.h"
 
 #include "atom.h"

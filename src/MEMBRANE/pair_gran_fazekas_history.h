@@ -84,17 +84,24 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
     int **firstneigh = list->firstneigh;
     int **firsttouch = fix_history->firstflag;
     double **firsthistory = fix_history->firstvalue;
+    // members copied to locals: the stores through double pointers below
+    // would otherwise force a reload of each of them for every contact
+    const double dtl = dt;
+    const int mode = tdamp;
     constexpr int NH = MembraneContact::NHISTORY;
     double del[3], fij[3], tori[3], torj[3], fn;
 
     for (int ii = iifrom; ii < iito; ii++) {
       const int i = ilist[ii];
+      const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
       const double radi = radius[i];
       const MembraneContact::Coeffs *ci = params[type[i]];
       int *touch = firsttouch[i];
       double *allhistory = firsthistory[i];
       const int *jlist = firstneigh[i];
       const int jnum = numneigh[i];
+      // i's force and torque summed here, added once after its neighbours
+      double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0};
 
       for (int jj = 0; jj < jnum; jj++) {
         int j = jlist[jj];
@@ -102,11 +109,12 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         j &= NEIGHMASK;
         if (factor_lj == 0.0) continue;
 
-        del[0] = x[i][0] - x[j][0];
-        del[1] = x[i][1] - x[j][1];
-        del[2] = x[i][2] - x[j][2];
+        del[0] = xtmp - x[j][0];
+        del[1] = ytmp - x[j][1];
+        del[2] = ztmp - x[j][2];
         const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-        const double radsum = radi + radius[j];
+        const double radj = radius[j];
+        const double radsum = radi + radj;
         double *history = &allhistory[NH * jj];
         if (rsq >= radsum * radsum) {
           if (touch[jj]) {    // the contact just opened: forget it
@@ -118,10 +126,10 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         touch[jj] = 1;
 
         const MembraneContact::Coeffs &c = ci[type[j]];
-        const double gteff = MembraneContact::contact_damping(c.gt, dt, tdamp, history, [&]() {
+        const double gteff = MembraneContact::contact_damping(c.gt, dtl, mode, history, [&]() {
           return pair_meff(i, j);
         });
-        MembraneContact::pair_contact(c, gteff, dt, update_history, del, rsq, radi, radius[j], v[i],
+        MembraneContact::pair_contact(c, gteff, dtl, update_history, del, rsq, radi, radj, v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr);
         if (factor_lj != 1.0)
@@ -130,12 +138,12 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
             tori[k] *= factor_lj;
             torj[k] *= factor_lj;
           }
-        f[i][0] += fij[0];
-        f[i][1] += fij[1];
-        f[i][2] += fij[2];
-        torque[i][0] += tori[0];
-        torque[i][1] += tori[1];
-        torque[i][2] += tori[2];
+        fi[0] += fij[0];
+        fi[1] += fij[1];
+        fi[2] += fij[2];
+        ti[0] += tori[0];
+        ti[1] += tori[1];
+        ti[2] += tori[2];
         if (newton_pair || j < nlocal) {
           f[j][0] -= fij[0];
           f[j][1] -= fij[1];
@@ -146,6 +154,12 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         }
         tally(i, j, fij, del);
       }
+      f[i][0] += fi[0];
+      f[i][1] += fi[1];
+      f[i][2] += fi[2];
+      torque[i][0] += ti[0];
+      torque[i][1] += ti[1];
+      torque[i][2] += ti[2];
     }
   }
 };

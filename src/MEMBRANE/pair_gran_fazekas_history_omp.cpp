@@ -13,6 +13,8 @@
    Contributing author: MEMBRANE developers
 ------------------------------------------------------------------------- */
 
+#include "membrane_compile.h"    // first: applies to all code below
+
 #include "pair_gran_fazekas_history_omp.h"
 
 #include "atom.h"
