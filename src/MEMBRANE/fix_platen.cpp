@@ -37,6 +37,7 @@
 #include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "respa.h"
 #include "update.h"
 #include "variable.h"
@@ -56,7 +57,8 @@ static const char *const modename[] = {"fixed", "velocity", "force"};
 /* ---------------------------------------------------------------------- */
 
 FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), model(nullptr), tstr(nullptr), history_one(nullptr)
+    Fix(lmp, narg, arg), model(nullptr), tstr(nullptr), history_one(nullptr), cand(nullptr),
+    ncand(0), maxcand(0), cand_valid(0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix platen", error);
 
@@ -94,8 +96,10 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   inertia = 0.0;
   area = 0.0;
   x0 = y0 = 0.0;
+  scan_all = 0;
   double radius = 0.0;
   int have_model = 0;
+  int tilt_free_given = 0;
 
   int iarg = 5;
   while (iarg < narg) {
@@ -123,6 +127,15 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
       radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (radius <= 0.0) error->all(FLERR, "Fix platen: radius must be > 0, not {}", radius);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "scan") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen scan", error);
+      if (strcmp(arg[iarg + 1], "near") == 0)
+        scan_all = 0;
+      else if (strcmp(arg[iarg + 1], "all") == 0)
+        scan_all = 1;
+      else
+        error->all(FLERR, "Fix platen: scan must be near or all, not {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "area") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen area", error);
       area = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -131,6 +144,12 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     } else {
       int n = parse_mode(narg - iarg, &arg[iarg]);
       if (n == 0) error->all(FLERR, "Fix platen: unknown keyword {}", arg[iarg]);
+      // "mode fixed" resets the tilt to frozen (as fix_modify documents);
+      // after an explicit "tilt free" in the same command that is a contradiction
+      if (strcmp(arg[iarg], "tilt") == 0) tilt_free_given = tiltflag;
+      if ((strcmp(arg[iarg], "mode") == 0) && (mode == FIXED) && tilt_free_given)
+        error->all(FLERR,
+                   "Fix platen: mode fixed contradicts tilt free (a fixed platen does not tilt)");
       iarg += n;
     }
   }
@@ -169,6 +188,7 @@ FixPlaten::~FixPlaten()
   delete model;
   delete[] tstr;
   memory->destroy(history_one);
+  memory->destroy(cand);
 }
 
 /* ----------------------------------------------------------------------
@@ -293,6 +313,7 @@ int FixPlaten::setmask()
   int mask = 0;
   mask |= INITIAL_INTEGRATE;
   mask |= POST_FORCE;
+  mask |= POST_NEIGHBOR;
   mask |= FINAL_INTEGRATE;
   mask |= INITIAL_INTEGRATE_RESPA;
   mask |= POST_FORCE_RESPA;
@@ -364,6 +385,7 @@ double FixPlaten::eval_target()
 
 void FixPlaten::setup(int vflag)
 {
+  cand_valid = 0;
   if (mode == FIXED) vz = 0.0;
   if (mode == VELOCITY) vz = eval_target();
   if (mode == FIXED || !tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
@@ -481,14 +503,31 @@ void FixPlaten::post_force(int /*vflag*/)
   model->vj = vwall;
   model->omegaj = omega;
 
-  // the scan over all atoms is the cost of this fix: raw contiguous arrays,
-  // the plane distance first, everything else only for atoms near the plane
+  // the scan over the atoms is the cost of this fix: only the candidates
+  // (build_candidates()) when they are valid, else all; raw contiguous
+  // arrays, the plane distance first, everything else only near the plane
+  // (members copied to locals: the history stores below could alias them)
   const double *xx = (nlocal > 0) ? &x[0][0] : nullptr;
   const double n0 = normal[0], n1 = normal[1], n2 = normal[2];
+  const double px = x0, py = y0, pz = zp;
   const int full_clear = update->setupflag;
+  if (cand_valid) {
+    // the most the plane can have moved at a local atom since the list was made
+    double dn[3];
+    sub3(normal, cand_normal, dn);
+    if (fabs(zp - cand_zp) + len3(dn) * (cand_rmax + neighbor->skin) > 0.5 * neighbor->skin)
+      cand_valid = 0;
+  }
+  // beyond-contact models (e.g. jkr) may touch at d >= r, and "scan all"
+  // asks for it: all atoms then
+  const int use_cand = !full_clear && !beyond && !scan_all;
+  if (use_cand && !cand_valid) build_candidates();
+  const int *idx = use_cand ? cand : nullptr;
+  const int nscan = idx ? ncand : nlocal;
 
-  for (int i = 0; i < nlocal; i++) {
-    const double d = (xx[3 * i] - x0) * n0 + (xx[3 * i + 1] - y0) * n1 + (xx[3 * i + 2] - zp) * n2;
+  for (int k = 0; k < nscan; k++) {
+    const int i = idx ? idx[k] : k;
+    const double d = (xx[3 * i] - px) * n0 + (xx[3 * i + 1] - py) * n1 + (xx[3 * i + 2] - pz) * n2;
     const double ri = radius[i];
 
     // far from the plane (or through it): no contact, history cleared.  An
@@ -555,6 +594,49 @@ void FixPlaten::post_force(int /*vflag*/)
   nlost = all[7];
 
   fapplied = (mode == FORCE) ? eval_target() : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   atoms were exchanged, sorted or moved more than skin/2: candidates anew
+------------------------------------------------------------------------- */
+
+void FixPlaten::post_neighbor()
+{
+  cand_valid = 0;
+}
+
+/* ----------------------------------------------------------------------
+   the local atoms with d < 2 r + skin.  Until the next reneighboring no
+   atom moves more than skin/2 (neighbor's check) and post_force() makes the
+   list anew when the plane moves more than skin/2 at any local atom, so an
+   atom left out stays at d > 2 r: out of contact, with a cleared history
+------------------------------------------------------------------------- */
+
+void FixPlaten::build_candidates()
+{
+  const int nlocal = atom->nlocal;
+  if (atom->nmax > maxcand) {
+    memory->destroy(cand);
+    maxcand = atom->nmax;
+    memory->create(cand, maxcand, "platen:cand");
+  }
+  const double *xx = (nlocal > 0) ? &atom->x[0][0] : nullptr;
+  const double *radius = atom->radius;
+  const double skin = neighbor->skin;
+  const double n0 = normal[0], n1 = normal[1], n2 = normal[2];
+  double rmax2 = 0.0;
+  ncand = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const double r0 = xx[3 * i] - x0, r1 = xx[3 * i + 1] - y0, r2 = xx[3 * i + 2] - zp;
+    const double d = r0 * n0 + r1 * n1 + r2 * n2;
+    if (d < 2.0 * radius[i] + skin) cand[ncand++] = i;
+    const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+    if (rr > rmax2) rmax2 = rr;
+  }
+  cand_zp = zp;
+  copy3(normal, cand_normal);
+  cand_rmax = sqrt(rmax2);
+  cand_valid = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -676,6 +758,7 @@ double FixPlaten::memory_usage()
 {
   double bytes = 0.0;
   if (use_history) bytes += (double) atom->nmax * size_history * sizeof(double);
+  bytes += (double) maxcand * sizeof(int);
   return bytes;
 }
 

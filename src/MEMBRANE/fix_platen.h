@@ -37,6 +37,7 @@ class FixPlaten : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void post_force(int) override;
+  void post_neighbor() override;
   void final_integrate() override;
   void initial_integrate_respa(int, int, int) override;
   void post_force_respa(int, int, int) override;
@@ -91,6 +92,15 @@ class FixPlaten : public Fix {
 
   int use_history, size_history;
   double **history_one;
+
+  // candidates: the local atoms that can touch the platen before the next
+  // reneighboring (d < 2 r + skin when the list was made), with the plane
+  // and the largest pivot distance of a local atom at that time
+  int *cand;
+  int ncand, maxcand, cand_valid;
+  int scan_all;    // 1: every local atom every step (keyword scan all)
+  double cand_zp, cand_normal[3], cand_rmax;
+  void build_candidates();
 
   int parse_mode(int, char **);
   int parse_model(class Granular_NS::GranularModel *, int, char **, int);

@@ -559,6 +559,40 @@ TEST(PlatenParallel, OneVsTwoRanks)
   }
 }
 
+// the platen looks only at the atoms near its plane (candidates made anew at
+// reneighboring and whenever the plane has moved by skin/2): a platen that
+// travels many skins towards grains that hardly move (so no reneighboring
+// happens) and tilts must give bit for bit what checking every atom gives
+std::vector<double> fast_platen(const std::string &scan, double &maxcontacts)
+{
+  Lmp l(MPI_COMM_WORLD);
+  std::string s = pack_scene(3, false);
+  s = s.substr(0, s.find("fix bot"));
+  l.cmd(s);
+  l.cmd("velocity all set 0 0 0\nneighbor 2e-4 bin");
+  l.cmd("fix bot all platen lo " + num(-R) + " granular " + PACK_LAW + scan + "\n" +
+        "fix top all platen hi " + num(1e-3 + 1.04 * R) +
+        " center 2e-4 -3e-4 mass 1e-4 inertia 1e-9 mode velocity -0.2 tilt free granular " +
+        PACK_LAW + scan);
+  maxcontacts = 0.0;
+  for (int k = 0; k < 30; k++) {
+    l.cmd("run 200");
+    maxcontacts = std::max(maxcontacts, l.var("f_top[10]"));
+  }
+  return state(l);
+}
+
+TEST(PlatenScan, NearAtomsEqualsAllAtoms)
+{
+  double cnear = 0.0, call = 0.0;
+  const auto near = fast_platen("", cnear);
+  const auto all = fast_platen(" scan all", call);
+  EXPECT_GE(cnear, 3.0);    // the platen did reach the grains
+  EXPECT_EQ(cnear, call);
+  EXPECT_NE(near[near.size() - 19 + 3], 0.0);    // and tilted (f_top[4])
+  EXPECT_EQ(membrane_testing::max_abs_diff(near, all), 0.0);
+}
+
 // write_restart after N steps, read_restart, re-specify the fixes, N steps:
 // the same as 2N steps in one run
 void restart_vs_continuous(MPI_Comm comm, bool pair)
