@@ -265,12 +265,11 @@ add("platen", "platen_zero_radius", SPHERE_RUN + "fix top all platen hi 0.01 rad
     LAW + "\n", r"radius must be > 0, not 0", PL)
 add("platen", "platen_force_without_mass", SPHERE_RUN + "fix top all platen hi 0.01 mode force -1 "
     "granular " + LAW + "\nrun 0\n", r"mode force requires a mass > 0", PL, ["np2"])
-# "mode fixed" after "tilt free" in one fix command silently freezes the
-# platen (the other order is an error): fails until
-# /work/notes/harden-fix_platen.patch is applied (tag "pending")
+# "mode fixed" after "tilt free" in one fix command (it used to freeze the
+# platen silently; the other order is an error too)
 add("platen", "platen_tilt_free_then_mode_fixed", SPHERE_RUN + "fix top all platen hi 0.01 inertia 1 "
     "tilt free mode fixed granular " + LAW + "\nrun 0\n",
-    r"mode fixed contradicts tilt free", PL, ["pending"])
+    r"mode fixed contradicts tilt free", PL)
 add("platen", "platen_mode_fixed_then_tilt_free", SPHERE_RUN + "fix top all platen hi 0.01 inertia 1 "
     "mode fixed tilt free granular " + LAW + "\nrun 0\n",
     r"tilt free requires mode velocity or force, not fixed", PL, ["np2"])
