@@ -32,6 +32,7 @@
 #                               (not registered: no bare LAMMPS in this mode)
 #   foundation_make_yes_membrane  builds LAMMPS with GNU make (no sanitizers)
 #   label demo (triaxial_demo)  minutes of release run time, hours under ASan
+#   label valgrind              valgrind cannot run an ASan binary
 # Runtime settings: ASan halts at the first invalid access (the test fails);
 # leak detection is off (Open MPI's and OpenMP's one-time allocations at exit
 # would drown the report); UBSan reports and continues, and this script
@@ -125,7 +126,7 @@ if [ "$WHAT" != build ]; then
   stamp "running the tests (ASAN_OPTIONS=$ASAN_OPTIONS UBSAN_OPTIONS=$UBSAN_OPTIONS)"
   rc=0
   # shellcheck disable=SC2086
-  ctest --test-dir "$DIR" -j1 -V -LE demo -E "foundation_make_yes_membrane|foundation_plugin_load" \
+  ctest --test-dir "$DIR" -j1 -V -LE "demo|valgrind" -E "foundation_make_yes_membrane|foundation_plugin_load" \
       --timeout 3000 ${SANITIZE_CTEST_ARGS:-} > "$LOG" 2>&1 || rc=$?
   {
     echo "sanitize: -fsanitize=$SAN, LAMMPS $LBD, tests $DIR, $(date -u +%FT%TZ), commit $(git -C "$HERE" rev-parse --short HEAD)"
