@@ -236,7 +236,8 @@ def summary_accuracy(r, summary):
                         str(r["largest_dt_1pct_deterministic_" + m]), ""))
         summary.append(("accuracy %s: largest dt within the ensemble spread before / after the peak" % m,
                         "%s / %s" % (r["largest_dt_within_spread_pre_peak_" + m], r["largest_dt_within_spread_post_peak_" + m]), ""))
-        summary.append(("accuracy %s: largest dt passing all (and all smaller)" % m, str(r["largest_dt_both_" + m]), tgt))
+        summary.append(("accuracy %s: largest dt passing all three / with all smaller" % m,
+                        "%s / %s" % (r["largest_dt_both_" + m], r["largest_dt_all_smaller_pass_" + m]), tgt))
         summary.append(("accuracy %s: largest dt that ran / first that failed" % m,
                         "%s / %s" % (r["largest_stable_dt_" + m], r["first_failed_dt_" + m]), ""))
     fl = r["ensemble_pre_peak_floor_rms"]
@@ -244,9 +245,10 @@ def summary_accuracy(r, summary):
                     "%.3g..%.3g" % (min(fl), max(fl)) if fl else "-", "1 % (brief)"))
     summary.append(("accuracy: peak strain / ensemble spread D before, after", "%.4f / %.3g, %.3g" % (
         r["eps_peak"], r["ensemble_pre_peak_spread_D"], r["ensemble_post_peak_spread_D"]), ""))
-    if "speedup_best_stable_vs_paper_dt_literal" in r:
-        summary.append(("accuracy: CPU speed-up, best stable dt vs 1e-6 literal",
-                        "%.2f" % r["speedup_best_stable_vs_paper_dt_literal"], ""))
+    for dt, x in r.get("speedup_vs_paper_literal_1e-6", {}).items():
+        if dt in ("2e-06", "3e-06"):
+            summary.append(("accuracy: stable dt %s vs literal 1e-6: CPU speed-up (steps)" % dt,
+                            "%.2f (%.2f)" % (x["cpu"], x["steps"]), ""))
 
 
 def main():

@@ -199,16 +199,17 @@ def run(cfg, log=print):
             ok_all = ok_all and e["ok"] and bool(e.get("within_1pct_det") and e.get("within_spread_pre") and e.get("within_spread_post"))
             if ok_all:
                 best = e["dt"]
-        res["largest_dt_both_" + m] = best
+        res["largest_dt_all_smaller_pass_" + m] = best
+        res["largest_dt_both_" + m] = max([e["dt"] for e in good if e.get("within_1pct_det") and e.get("within_spread_pre")
+                                           and e.get("within_spread_post")] or [None], key=lambda x: x or 0)
         res["largest_stable_dt_" + m] = max([e["dt"] for e in good] or [None], key=lambda x: x or 0)
         res["first_failed_dt_" + m] = fail[0]["dt"] if fail else None
         res["first_failure_" + m] = fail[0]["error"] if fail else None
     # speed-up at the chosen dt against the paper's 1e-6 (literal), measured cpu time
     base = [e for e in res["sweep"]["literal"] if e["dt"] == 1e-6 and e["ok"]]
-    best = res["largest_dt_both_stable"]
-    bst = [e for e in res["sweep"]["stable"] if e["dt"] == best]
-    if base and bst:
-        res["speedup_best_stable_vs_paper_dt_literal"] = base[0]["cpu_s"] / bst[0]["cpu_s"]
+    if base:
+        res["speedup_vs_paper_literal_1e-6"] = {"%g" % e["dt"]: {"cpu": base[0]["cpu_s"] / e["cpu_s"], "steps": base[0]["steps"] / e["steps"]}
+                                                for e in res["sweep"]["stable"] if e["ok"]}
     # Pareto front (time vs error) over every successful sweep point, both error measures
     pts = [e for m in sweep for e in res["sweep"][m] if e["ok"] and "pre_peak_rms" in e]
     for key in ("pre_peak_rms", "pre_peak_D", "post_peak_D"):
