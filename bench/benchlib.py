@@ -83,6 +83,8 @@ def parse_runs(logfile):
             m = SECT.match(line)
             if m and m.group(1) not in cur["sections"]:
                 cur["sections"][m.group(1)] = float(m.group(3))
+            elif line.startswith("Total # of neighbors"):
+                cur["neighbors"] = int(line.split("=")[1])
             elif line.startswith("Neighbor list builds"):
                 cur["neigh_builds"] = int(line.split("=")[1])
             elif line.startswith("Dangerous builds"):

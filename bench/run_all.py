@@ -224,7 +224,7 @@ QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3], acc_
               acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
               acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
 QUICK6.update(stab_strain=0.02, stab_dts=[1e-6, 2e-6], stab_past_limit=[6e-6, 12e-6],
-              skip_chunk=500, skip_rounds=8, sc_warm=100, sc_steps=300, sc_reps=2)
+              skip_chunk=500, skip_rounds=8, prof_steps=6000, sc_warm=100, sc_steps=300, sc_reps=2)
 FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], stab_strain=0.05, skip_rounds=16,
              sc_steps=1000, sc_reps=3)
 
@@ -334,14 +334,20 @@ def main():
         import bench_skip
         print("skip benchmark (what the scene can skip) ...", flush=True)
         r = bench_skip.run(c6)
+        r["profile"] = bench_skip.profile(c6)
         r.update(meta)
         write_json("skip%s.json" % cfg["sfx"], r)
         bench_skip.plot(r, os.path.join(RESULTS, "skip%s.png" % cfg["sfx"]))
+        if r["profile"] and "groups_percent" in r["profile"]:
+            for g, x in r["profile"]["groups_percent"].items():
+                summary.append(("skip: perf profile of the base scene: %s (%%)" % g, "%.1f" % x, ""))
         summary.append(("skip: base breakdown Pair/Bond/Neigh/Modify %",
                         "/".join("%.0f" % r["base_breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Modify")), ""))
         for n, v in r["variants"].items():
             x = v["ratio_to_base_wall"]
-            summary.append(("skip: %s (loop time / base)" % n, "%.3f [%.3f, %.3f]" % (x["median"], x["min"], x["max"]),
+            summary.append(("skip: %s (loop time / base; pairs, rebuilds in %d x %d steps)" % (n, r["rounds"], r["steps_per_chunk"]),
+                            "%.3f [%.3f, %.3f]; %.0f, %d" % (x["median"], x["min"], x["max"], v["pairs_in_list_mean"],
+                                                            sum(v["neigh_builds"])),
                             "changes physics" if v["changes_physics"] else ""))
     if "scaling" in todo:
         import bench_scaling

@@ -60,6 +60,7 @@ def run(cfg, log=print):
             "ratio_to_base_cpu": stats([r["cpu_s"] / b["cpu_s"] for r, b in zip(rs, bs)]),
             "ratio_of_sums_wall": sum(r["loop"] for r in rs) / sum(b["loop"] for b in bs),
             "neigh_builds": [r.get("neigh_builds") for r in rs],
+            "pairs_in_list_mean": sum(r.get("neighbors", 0) for r in rs) / len(rs),
             "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
                             for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
     b = res["variants"]["base"]["breakdown_s"]
@@ -85,3 +86,51 @@ def plot(res, path):
     ax.set_title("triaxial compression, demo sample, %d chunks of %d steps per variant, interleaved"
                  % (res["rounds"], res["steps_per_chunk"]), fontsize=9)
     fig.tight_layout(); fig.savefig(path, dpi=110)
+
+
+GROUPS = [("pair gran/fazekas/history", ("PairGranFazekasHistory",)),
+          ("bond membrane", ("BondMembrane",)),
+          ("fix membrane/pressure", ("FixMembranePressure",)),
+          ("fix platen (+ granular sub-models)", ("FixPlaten", "Granular_NS", "GranSubMod")),
+          ("input variables and string parsing (in.seal, the curve)",
+           ("Variable::", "strcmp", "re_compile", "strtod", "matchpattern", "matchone", "utils::", "str", "Tokenizer")),
+          ("integrators (nve, nve/sphere, move)", ("FixNVE", "FixMove", "FixStoreState")),
+          ("neighbour lists", ("Neighbor", "NPair", "NBin", "NStencil")),
+          ("fix ave/time, computes", ("FixAveTime", "Compute"))]
+
+
+def profile(cfg, log=print):
+    """perf record (cpu-clock samples of the process: independent of the
+    machine's load) of one base compression of the demo sample; shares of
+    the samples grouped by component"""
+    import shutil, subprocess
+    from benchlib import LMP, MPIENV
+    if not shutil.which("perf"):
+        return None
+    prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
+    data = os.path.join(prep, "perf.data")
+    H0 = float(open(os.path.join(prep, "prep.vars")).read().split("H0 equal")[1].split()[0])
+    smax = cfg["prof_steps"] * 1e-6 * 2e-2 / H0
+    cmd = ["perf", "record", "-F", "499", "-o", data, LMP, "-in", os.path.join(os.path.dirname(HERE), "accuracy", "in.compress"),
+           "-var", "tri", ts.TRI, "-var", "out", prep, "-var", "strain_max", repr(smax), "-var", "cname", "curve.perf",
+           "-var", "label", "perf", "-log", os.path.join(prep, "log.perf"), "-screen", "none"]
+    p = subprocess.run(cmd, cwd=prep, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1", **MPIENV))
+    if p.returncode != 0:
+        return {"error": p.stderr[-500:]}
+    rep = subprocess.run(["perf", "report", "-i", data, "--stdio", "--sort", "symbol"], capture_output=True, text=True).stdout
+    syms = []
+    for line in rep.splitlines():
+        w = line.split()
+        if len(w) >= 3 and w[0].endswith("%") and w[1] in ("[.]", "[k]"):
+            syms.append((float(w[0][:-1]), " ".join(w[2:]).split("  ")[0]))
+    groups = {g: 0.0 for g, _ in GROUPS}
+    groups["kernel"] = groups["other"] = 0.0
+    for pct, name in syms:
+        for g, keys in GROUPS:
+            if any(k in name for k in keys):
+                groups[g] += pct
+                break
+        else:
+            groups["kernel" if name.startswith("[k]") or "raw_spin" in name or "syscall" in name else "other"] += pct
+    return {"command": " ".join(cmd[:5] + ["..."] + cmd[5:]), "steps": cfg["prof_steps"], "groups_percent": groups,
+            "top_symbols_percent": syms[:25]}
