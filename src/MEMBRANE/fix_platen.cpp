@@ -72,9 +72,14 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     side = 1;
   else if (strcmp(arg[3], "hi") == 0)
     side = -1;
+  else if (strcmp(arg[3], "zcylinder") == 0)
+    side = 0;
   else
-    error->all(FLERR, "Fix platen: side must be lo or hi, not {}", arg[3]);
+    error->all(FLERR, "Fix platen: side must be lo, hi or zcylinder, not {}", arg[3]);
+  // the plane's height; for the cylinder its radius (kept in zp: it never moves)
   zp = utils::numeric(FLERR, arg[4], false, lmp);
+  if (side == 0 && zp <= 0.0)
+    error->all(FLERR, "Fix platen zcylinder: radius must be > 0, not {}", zp);
 
   create_attribute = 1;
   // the fix integrates its own rigid body, not atoms: time_integrate stays 0
@@ -97,6 +102,8 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   area = 0.0;
   x0 = y0 = 0.0;
   scan_all = 0;
+  sealgroup = -1;
+  sealbit = 0;
   double radius = 0.0;
   int have_model = 0;
   int tilt_free_given = 0;
@@ -127,6 +134,10 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
       radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (radius <= 0.0) error->all(FLERR, "Fix platen: radius must be > 0, not {}", radius);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "seal") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen seal", error);
+      parse_seal(arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "scan") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen scan", error);
       if (strcmp(arg[iarg + 1], "near") == 0)
@@ -154,6 +165,9 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!have_model) error->all(FLERR, "Fix platen: missing granular keyword (the contact law)");
+  if (side == 0 && (mode != FIXED || tiltflag))
+    error->all(FLERR, "Fix platen zcylinder: the cylinder is fixed (mode fixed, tilt frozen)");
+  if (side == 0 && sealbit) error->all(FLERR, "Fix platen zcylinder: no seal on a cylinder");
   if (area == 0.0 && radius > 0.0) area = MathConst::MY_PI * radius * radius;
 
   size_history = model->size_history;
@@ -302,8 +316,17 @@ int FixPlaten::modify_param(int narg, char **arg)
     }
     return n;
   }
+  if (strcmp(arg[0], "seal") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix_modify platen seal", error);
+    if (side == 0) error->all(FLERR, "Fix_modify {}: no seal on a zcylinder", id);
+    parse_seal(arg[1]);
+    return 2;
+  }
   // a new mode may need a mass, inertia or variable: checked in init()
-  return parse_mode(narg, arg);
+  const int n = parse_mode(narg, arg);
+  if (n && side == 0 && (mode != FIXED || tiltflag))
+    error->all(FLERR, "Fix_modify {}: the zcylinder is fixed (mode fixed, tilt frozen)", id);
+  return n;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -314,6 +337,8 @@ int FixPlaten::setmask()
   mask |= INITIAL_INTEGRATE;
   mask |= POST_FORCE;
   mask |= POST_NEIGHBOR;
+  mask |= POST_INTEGRATE;    // the sealed ring, if any
+  mask |= END_OF_STEP;
   mask |= FINAL_INTEGRATE;
   mask |= INITIAL_INTEGRATE_RESPA;
   mask |= POST_FORCE_RESPA;
@@ -359,7 +384,19 @@ void FixPlaten::init()
     error->all(FLERR, "Fix platen: {} atoms in group {} are not finite-size spheres (radius 0)",
                allbad, group->names[igroup]);
 
-  if (area == 0.0 && comm->me == 0)
+  if (sealbit) {
+    // the seal's atoms must not also touch the platen (they sit on its plane)
+    int both = 0, allboth;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & sealbit)) both++;
+    MPI_Allreduce(&both, &allboth, 1, MPI_INT, MPI_SUM, world);
+    if (allboth)
+      error->all(FLERR,
+                 "Fix platen: {} atoms are both in the contact group {} and in the seal group {}",
+                 allboth, group->names[igroup], group->names[sealgroup]);
+  }
+
+  if (area == 0.0 && side != 0 && comm->me == 0)
     error->warning(FLERR, "Fix platen {}: no area or radius given, stress output is 0", id);
 
   // history indices, as in fix wall/gran
@@ -499,7 +536,6 @@ void FixPlaten::post_force(int /*vflag*/)
 
   const double pivot[3] = {x0, y0, zp};
   double vwall[3], rc[3], rel[3], tmp[3];
-  model->radj = 0.0;
   model->vj = vwall;
   model->omegaj = omega;
 
@@ -525,10 +561,22 @@ void FixPlaten::post_force(int /*vflag*/)
   const int *idx = use_cand ? cand : nullptr;
   const int nscan = idx ? ncand : nlocal;
 
+  const int cyl = (side == 0);
+  // a wall of radius -2 R_c for the granular model (R_eff of a sphere inside
+  // a cylinder, as fix wall/gran zcylinder), a flat one for the platen
+  model->radj = cyl ? -2.0 * zp : 0.0;
+
   for (int k = 0; k < nscan; k++) {
     const int i = idx ? idx[k] : k;
-    const double d = (xx[3 * i] - px) * n0 + (xx[3 * i + 1] - py) * n1 + (xx[3 * i + 2] - pz) * n2;
     const double ri = radius[i];
+    double d, rx = 0.0, ry = 0.0, rho = 0.0;
+    if (cyl) {    // inside the cylinder of radius zp about (x0, y0)
+      rx = xx[3 * i] - px;
+      ry = xx[3 * i + 1] - py;
+      rho = sqrt(rx * rx + ry * ry);
+      d = pz - rho;
+    } else
+      d = (xx[3 * i] - px) * n0 + (xx[3 * i + 1] - py) * n1 + (xx[3 * i + 2] - pz) * n2;
 
     // far from the plane (or through it): no contact, history cleared.  An
     // atom leaves a contact at d = r, so a history can only be non-zero for
@@ -546,7 +594,21 @@ void FixPlaten::post_force(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     sub3(x[i], pivot, rel);
 
-    scale3(d, normal, model->dx);
+    // from the contact point on the wall to the centre: d n, n the unit
+    // normal into the sample (for the cylinder written as fix wall/gran
+    // zcylinder writes it, so that both give the same numbers)
+    double ncyl[3] = {0.0, 0.0, 0.0};
+    if (cyl) {
+      if (!(rho > 0.0)) continue;    // on the axis of a cylinder thinner than it: no normal
+      const double s = -d / rho;
+      model->dx[0] = s * rx;
+      model->dx[1] = s * ry;
+      model->dx[2] = 0.0;
+      ncyl[0] = -rx / rho;
+      ncyl[1] = -ry / rho;
+    } else
+      scale3(d, normal, model->dx);
+    const double *nc = cyl ? ncyl : normal;
     model->radi = radius[i];
     if (beyond) model->touch = history_one[i][0];
     if (!model->check_contact()) {
@@ -556,8 +618,9 @@ void FixPlaten::post_force(int /*vflag*/)
     }
     if (beyond) history_one[i][0] = 1;
 
-    // velocity of the platen at the contact point xc = x - d n
-    scaleadd3(-d, normal, rel, rc);
+    // velocity of the platen at the contact point xc = x - d n (the
+    // cylinder does not move: omega = 0, vz = 0)
+    scaleadd3(-d, nc, rel, rc);
     cross3(omega, rc, vwall);
     vwall[2] += vz;
 
@@ -590,7 +653,8 @@ void FixPlaten::post_force(int /*vflag*/)
   copy3(all + 3, tplaten);
   ncontact = all[6];
   if (all[7] > nlost && comm->me == 0)
-    error->warning(FLERR, "Fix platen {}: {} atoms have passed through the platen", id, all[7]);
+    error->warning(FLERR, "Fix platen {}: {} atoms have passed through the {}", id, all[7],
+                   side ? "platen" : "cylinder");
   nlost = all[7];
 
   fapplied = (mode == FORCE) ? eval_target() : 0.0;
@@ -603,6 +667,60 @@ void FixPlaten::post_force(int /*vflag*/)
 void FixPlaten::post_neighbor()
 {
   cand_valid = 0;
+}
+
+/* ----------------------------------------------------------------------
+   seal GROUP | none: the group's atoms follow the platen's plane
+------------------------------------------------------------------------- */
+
+void FixPlaten::parse_seal(const char *name)
+{
+  if (strcmp(name, "none") == 0) {
+    sealgroup = -1;
+    sealbit = 0;
+    return;
+  }
+  sealgroup = group->find(name);
+  if (sealgroup < 0) error->all(FLERR, "Fix platen: seal group {} does not exist", name);
+  sealbit = group->bitmask[sealgroup];
+}
+
+/* ----------------------------------------------------------------------
+   the sealed ring: each atom of the seal group is put on the plane at its
+   x, y (z = zp - (n_x (x - x0) + n_y (y - y0)) / n_z) with the plane's
+   vertical velocity there (d/dt of that z at fixed x, y, dn/dt = omega x n);
+   x, y and their velocities stay with the atoms' own integrator (fix nve).
+   After the other fixes' initial_integrate (position and velocity at the
+   force computation) and final_integrate (the velocity at the end of the
+   step); the atoms' vertical forces are not applied to anything.
+------------------------------------------------------------------------- */
+
+void FixPlaten::post_integrate()
+{
+  if (sealbit) seal_atoms(1);
+}
+
+void FixPlaten::end_of_step()
+{
+  if (sealbit) seal_atoms(0);
+}
+
+void FixPlaten::seal_atoms(int setz)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double dn[3];
+  cross3(omega, normal, dn);
+  const double nz = normal[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & sealbit)) continue;
+    const double rx = x[i][0] - x0, ry = x[i][1] - y0;
+    const double h = normal[0] * rx + normal[1] * ry;
+    if (setz) x[i][2] = zp - h / nz;
+    v[i][2] = vz - (dn[0] * rx + dn[1] * ry) / nz + h * dn[2] / (nz * nz);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -628,7 +746,7 @@ void FixPlaten::build_candidates()
   ncand = 0;
   for (int i = 0; i < nlocal; i++) {
     const double r0 = xx[3 * i] - x0, r1 = xx[3 * i + 1] - y0, r2 = xx[3 * i + 2] - zp;
-    const double d = r0 * n0 + r1 * n1 + r2 * n2;
+    const double d = side ? r0 * n0 + r1 * n1 + r2 * n2 : zp - sqrt(r0 * r0 + r1 * r1);
     if (d < 2.0 * radius[i] + skin) cand[ncand++] = i;
     const double rr = r0 * r0 + r1 * r1 + r2 * r2;
     if (rr > rmax2) rmax2 = rr;
@@ -749,7 +867,8 @@ void FixPlaten::restart(char *buf)
                    "tilt {}",
                    id, modename[oldmode], oldtilt ? "free" : "frozen", modename[mode],
                    tiltflag ? "free" : "frozen");
-  if (normal[2] * side <= 0.0) error->all(FLERR, "Fix platen: restart data is for the other side");
+  if (side != 0 && normal[2] * side <= 0.0)
+    error->all(FLERR, "Fix platen: restart data is for the other side");
 }
 
 /* ---------------------------------------------------------------------- */

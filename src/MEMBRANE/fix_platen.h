@@ -38,6 +38,8 @@ class FixPlaten : public Fix {
   void initial_integrate(int) override;
   void post_force(int) override;
   void post_neighbor() override;
+  void post_integrate() override;
+  void end_of_step() override;
   void final_integrate() override;
   void initial_integrate_respa(int, int, int) override;
   void post_force_respa(int, int, int) override;
@@ -99,6 +101,11 @@ class FixPlaten : public Fix {
   int *cand;
   int ncand, maxcand, cand_valid;
   int scan_all;    // 1: every local atom every step (keyword scan all)
+
+  // sealed end ring (keyword seal): atoms of this group kept on the plane
+  int sealgroup, sealbit;
+  void seal_atoms(int setz);
+  void parse_seal(const char *);
   double cand_zp, cand_normal[3], cand_rmax;
   void build_candidates();
 

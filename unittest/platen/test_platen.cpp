@@ -593,6 +593,58 @@ TEST(PlatenScan, NearAtomsEqualsAllAtoms)
   EXPECT_EQ(membrane_testing::max_abs_diff(near, all), 0.0);
 }
 
+// a sealed end ring (keyword seal): its atoms stay on the tilting, moving
+// plane with the plane's vertical velocity, while x and y fly freely
+TEST(PlatenSeal, RingFollowsTheTiltingPlane)
+{
+  Lmp l(MPI_COMM_WORLD);
+  std::string s = pack_scene(2);
+  l.cmd(s.substr(0, s.find("fix bot")));
+  l.cmd("group grains id <= 60");
+  const double ztop = 3 * SPACING + 1.04 * R, rr = 4e-3;
+  const int nring = 8;
+  for (int k = 0; k < nring; k++) {
+    const double a = 2 * PI * k / nring;
+    l.cmd("create_atoms 1 single " + num(rr * cos(a)) + " " + num(rr * sin(a)) + " " + num(ztop) +
+          " units box");
+  }
+  l.cmd("group ring id > 60\nset group ring diameter " + num(R) + " density " + num(RHO));
+  l.cmd("velocity ring set 0.01 -0.02 0.3");    // vz is the plane's from the first step on
+  l.cmd("fix bot grains platen lo " + num(-R) + " granular " + PACK_LAW + "\n" +
+        "fix top grains platen hi " + num(ztop) +
+        " center 1e-4 -2e-4 mass 1e-4 inertia 1e-9 mode velocity -0.05 tilt free granular " +
+        PACK_LAW + " seal ring");
+  const auto x0 = l.gather("x", 3);
+  double maxtilt = 0.0, maxerrz = 0.0, maxerrv = 0.0, maxerrxy = 0.0;
+  for (int chunk = 1; chunk <= 10; chunk++) {
+    l.cmd("run 300");
+    const auto x = l.gather("x", 3), v = l.gather("v", 3);
+    const double zp = l.var("f_top[1]"), vp = l.var("f_top[2]");
+    const double wx = l.var("f_top[11]"), wy = l.var("f_top[12]");
+    const double ux = l.var("f_top[17]"), uy = l.var("f_top[18]"), uz = l.var("f_top[19]");
+    const double dux = wy * uz, duy = -wx * uz, duz = wx * uy - wy * ux;    // omega x u
+    maxtilt = std::max(maxtilt, std::abs(l.var("f_top[3]")) + std::abs(l.var("f_top[4]")));
+    const double t = chunk * 300 * 1e-6;
+    for (int k = 0; k < nring; k++) {
+      const int i = 3 * (60 + k);
+      const double rx = x[i] - 1e-4, ry = x[i + 1] + 2e-4, h = ux * rx + uy * ry;
+      maxerrz = std::max(maxerrz, std::abs(x[i + 2] - (zp - h / uz)));
+      maxerrv =
+          std::max(maxerrv, std::abs(v[i + 2] - (vp - (dux * rx + duy * ry) / uz + h * duz / (uz * uz))));
+      maxerrxy = std::max(maxerrxy, std::abs(x[i] - (x0[i] + 0.01 * t)));
+      maxerrxy = std::max(maxerrxy, std::abs(x[i + 1] - (x0[i + 1] - 0.02 * t)));
+    }
+  }
+  EXPECT_GT(maxtilt, 1e-4);    // the plane did tilt
+  EXPECT_LT(maxerrz, 1e-15);
+  EXPECT_LT(maxerrv, 1e-12);
+  EXPECT_LT(maxerrxy, 1e-13);    // 3000 additions of v dt to x ~ 4e-3: rounding ~1e-15
+  // the seal's atoms may not touch the platen as well
+  l.cmd("fix_modify top seal none\nfix_modify bot seal all");
+  expect_error(l, "run 0", "atoms are both in the contact group grains and in the seal group all");
+  expect_error(l, "fix_modify top seal nosuchgroup", "seal group nosuchgroup does not exist");
+}
+
 // write_restart after N steps, read_restart, re-specify the fixes, N steps:
 // the same as 2N steps in one run
 void restart_vs_continuous(MPI_Comm comm, bool pair)
@@ -649,7 +701,14 @@ TEST(PlatenErrors, ClearMessages)
   expect_error(l, "fix p all platen hi 0.001 mass -1" + g, "Fix platen: mass must be >= 0");
   expect_error(l, "fix p all platen hi 0.001 inertia -1e-7" + g,
                "Fix platen: inertia must be >= 0");
-  expect_error(l, "fix p all platen up 0.001" + g, "Fix platen: side must be lo or hi");
+  expect_error(l, "fix p all platen up 0.001" + g, "Fix platen: side must be lo, hi or zcylinder");
+  expect_error(l, "fix p all platen zcylinder 0" + g,
+               "Fix platen zcylinder: radius must be > 0, not 0");
+  expect_error(l, "fix p all platen zcylinder 0.01 mode velocity -1" + g,
+               "Fix platen zcylinder: the cylinder is fixed");
+  l.cmd("fix c all platen zcylinder 0.01" + g);
+  expect_error(l, "fix_modify c mode velocity -1", "the zcylinder is fixed");
+  l.cmd("unfix c");
   expect_error(l, "fix p all platen hi", "Illegal fix platen command: missing argument");
   expect_error(l, "fix p all platen hi 0.001 mass 1e-3", "Fix platen: missing granular keyword");
   expect_error(l, "fix p all platen hi 0.001 mass 1e-3 wobble 2" + g,
@@ -722,6 +781,47 @@ TEST(HardCylinder, SameCollisionAsFlatWall)
   EXPECT_NEAR(hcyl.tc / hertz_tc(k * std::sqrt(reff), MASS, v0), 1.0, 1e-5);
   EXPECT_NEAR(hcyl.tc / hwall.tc, std::pow(reff / R, -0.2), 1e-5);    // 0.995 here
   EXPECT_NEAR(hcyl.e, 1.0, 1e-6);
+}
+
+// fix platen zcylinder, the near-atoms scan of the platen machinery, against
+// fix wall/gran zcylinder with the same law: grains thrown at the wall with
+// friction (history) and spin, the same numbers to round-off
+std::vector<double> thrown_at_cylinder(const std::string &cylfix, double &maxcontacts)
+{
+  Lmp l(MPI_COMM_WORLD);
+  std::string s = pack_scene(2, false);
+  l.cmd(s.substr(0, s.find("fix bot")));
+  l.cmd("velocity all set 0.08 0.03 0 sum yes\nneighbor 2e-4 bin");
+  l.cmd(cylfix);
+  l.cmd("compute cz all reduce max vx\nthermo_style custom step c_cz");
+  maxcontacts = 0.0;
+  const std::string id = cylfix.substr(4, cylfix.find(' ', 4) - 4);
+  for (int k = 0; k < 20; k++) {
+    l.cmd("run 250");
+    if (id == "pcyl") maxcontacts = std::max(maxcontacts, l.var("f_pcyl[10]"));
+  }
+  std::vector<double> st = l.gather("x", 3);
+  for (const char *name : {"v", "omega"}) {
+    auto a = l.gather(name, 3);
+    st.insert(st.end(), a.begin(), a.end());
+  }
+  return st;
+}
+
+TEST(HardCylinder, PlatenZcylinderEqualsWallGran)
+{
+  const double Rc = 2.0 * SPACING + 1.05 * R;
+  double cp = 0.0, cw = 0.0;
+  const auto p =
+      thrown_at_cylinder("fix pcyl all platen zcylinder " + num(Rc) + " granular " + PACK_LAW, cp);
+  const auto w = thrown_at_cylinder(
+      "fix wcyl all wall/gran granular " + PACK_LAW + " zcylinder " + num(Rc), cw);
+  EXPECT_GE(cp, 3.0);    // several grains hit the wall
+  // x, then v and omega: omega != 0 only through friction with the wall
+  double wmax = 0.0;
+  for (size_t k = 2 * p.size() / 3; k < p.size(); k++) wmax = std::max(wmax, std::abs(p[k]));
+  EXPECT_GT(wmax, 1.0);
+  EXPECT_LT(membrane_testing::max_abs_diff(p, w), 1e-12 * scale_of(p));
 }
 
 TEST(HardCylinder, RemovableMidRun)
