@@ -265,7 +265,8 @@ def main():
     else:
         cfg = dict(tag="full", sfx="", N=27000, R=10.5e-3, H=46e-3, c_steps=100, c_reps=3,
                    mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4)
-    meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s)" % os.path.relpath(LMP, ROOT),
+    meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), os.path.realpath(LMP)),
+            "lammps_built": time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(os.path.realpath(LMP)))) if os.path.exists(LMP) else None,
             "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
             ("" if a.only == ALL else " --only " + a.only),
             "date": time.strftime("%Y-%m-%d %H:%M:%S"),
