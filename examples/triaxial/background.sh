@@ -5,7 +5,9 @@
 # prep.s<N>.restart) until out-<scale>/prep.restart exists, then the runs in
 # the order given (in.run continues from restart.run_<X>) to the strain given.
 # Start it again after a kill or a reboot with the same command: it goes on
-# where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19).
+# where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19),
+# AFTER_PID (wait until that process has ended before starting: to chain
+# onto a preparation already running).
 # Each launch runs copies of in.prepare and in.run frozen in out-<scale>/frozen/
 # (LAMMPS rereads its input file at every "jump SELF", so an edit of the
 # inputs must not reach a running job) and writes numbered logs
@@ -22,6 +24,10 @@ here=$(cd "$(dirname "$0")" && pwd)
 out=$here/out-$scale
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
 cd "$here"
+if [ -n "$AFTER_PID" ]; then
+  echo "$(date '+%F %T') waiting for pid $AFTER_PID (pid $$)" >> "$out/background.log"
+  while kill -0 "$AFTER_PID" 2>/dev/null; do sleep 30; done
+fi
 bash gen.sh "$scale" /usr/bin/python3 > /dev/null
 launch=$(date +%Y%m%d-%H%M%S)
 mkdir -p "$out/frozen/$launch"

@@ -31,5 +31,10 @@ done
     grep '^RUN\|^PROGRESS' "$l" || true
     grep '^Total wall time' "$l" || true
   done
+  for l in "$out"/screen.prepare.* "$out"/screen.run_?.*; do
+    [ -f "$l" ] || continue
+    echo "## last thermo lines of $(basename "$l") (the screen is written as it goes, the log in blocks)"
+    grep -E '^ +[0-9]+ ' "$l" | tail -2 || true
+  done
 } > "$ref/summary.txt"
 echo "reference-$scale: $(ls "$ref" | wc -l) files"
