@@ -14,8 +14,8 @@
 #
 # LAMMPS is built in $CACHE/build/sanitize-<scope>-<key> (key: scope,
 # sanitizer list, compiler and the LAMMPS options of tools/lammps-build.sh),
-# never in the keyed release builds; the package sources are symlinked into
-# it, so a later call recompiles only what changed.  Scopes:
+# never in the keyed release builds; the package sources are copied into it
+# when they changed, so a later call recompiles only what changed.  Scopes:
 #   package  the MEMBRANE sources, the tests and the plugin are instrumented,
 #            LAMMPS's own objects are the release ones (ccache hits: minutes);
 #            the sanitizer runtime is linked into liblammps/lmp, so ASan's
@@ -70,10 +70,17 @@ if [ "$WHAT" != test ]; then
   mkdir -p "$LBD/membrane/MEMBRANE"
   exec 9> "$LBD/.lock"
   flock 9
+  # a snapshot of the package sources (not symlinks: a source edited while
+  # make runs could leave objects compiled against an older header with a
+  # newer time stamp); only changed files are copied, so make rebuilds what
+  # depends on them
   find "$LBD/membrane/MEMBRANE" -maxdepth 1 -type l -delete
   for f in "$HERE"/src/MEMBRANE/*.cpp "$HERE"/src/MEMBRANE/*.h; do
     case $(basename "$f") in membraneplugin.cpp) continue ;; esac
-    ln -sfn "$f" "$LBD/membrane/MEMBRANE/$(basename "$f")"
+    cmp -s "$f" "$LBD/membrane/MEMBRANE/$(basename "$f")" || cp "$f" "$LBD/membrane/MEMBRANE/"
+  done
+  for f in "$LBD"/membrane/MEMBRANE/*; do
+    [ -e "$HERE/src/MEMBRANE/$(basename "$f")" ] || rm -f "$f"
   done
   cp "$HERE/cmake/membrane-in-lammps.cmake" "$LBD/membrane/"
   # the package's hook, then (deferred, after it) the sanitizer flags on the
