@@ -8,7 +8,8 @@ prerequisites: ! |
   atom sphere
   pair granular
 pre_commands: ! ""
-post_commands: ! ""
+post_commands: ! |
+  pair_style granular
 input_file: in.membrane-granular
 pair_style: granular
 pair_coeff: ! |
