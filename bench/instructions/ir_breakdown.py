@@ -1,0 +1,202 @@
+"""Instruction counts (valgrind --tool=callgrind) of the MEMBRANE styles
+against LAMMPS's own, on the same inputs: a deterministic complement to the
+timed benchmarks, which on this shared 2-core machine scatter by +-15 % and
+more.  Instructions are not time (no cache misses, no latencies of sqrt and
+divisions), so the timed ratios stay the reference; these numbers show where
+the work is and whether a change removed any.
+
+    /usr/bin/python3 bench/instructions/ir_breakdown.py [--lmp build/lmp]
+
+Cases (each a separate valgrind run, a few minutes in all):
+  contact  bench/contact packing (3,375 grains, periodic), 200 + 300 steps,
+           pair gran/fazekas/history vs gran/hertz/history: Ir of the pair
+           compute per neighbour pair and per contact-step
+  platen   bench/platen/in.platen_cost (2,685 grains, 300 steps each of
+           platens + cylinder, platens, none), the cylinder as fix wall/gran
+           zcylinder and as fix platen zcylinder: Ir of the platens and of the
+           cylinder (+ GranularModel) as % of the instructions of their steps
+  scene    examples/triaxial demo run (c) for 0.2 % strain from its
+           preparation (examples/triaxial/out-demo/prep.restart must exist:
+           bash examples/triaxial/run.sh demo): Ir share of each style
+  membrane (--membrane) bench/membrane at the paper's scale, 100 + 200 steps:
+           Ir of the integration with the membrane (B) against the grains in
+           the hard cylinder (A), the cylinder both ways
+Writes bench/results/instructions.json.
+"""
+import argparse, json, os, re, shutil, subprocess, sys, tempfile
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from benchlib import BUILD, ROOT, commit, machine  # noqa: E402
+
+
+def annotate(out, inclusive):
+    ann = subprocess.run(["callgrind_annotate", "--threshold=100",
+                          "--inclusive=" + ("yes" if inclusive else "no"), out],
+                         capture_output=True, text=True, check=True).stdout
+    fns, total = {}, None
+    for line in ann.split("\n"):
+        m = re.match(r"\s*([\d,]+) \(\s*[\d.]+%\)\s+(\S.*)", line)
+        if not m:
+            continue
+        n = int(m.group(1).replace(",", ""))
+        name = m.group(2)
+        if "PROGRAM TOTALS" in name:
+            total = n
+            continue
+        name = re.sub(r"^\?\?\?:", "", name.split(" [")[0])
+        fns[name] = fns.get(name, 0) + n
+    return total, fns
+
+
+def callgrind(cmd, cwd, inclusive=False):
+    """total Ir and Ir per function (exclusive, or inclusive of callees)"""
+    out = tempfile.mktemp(prefix="cg.", dir=BUILD)
+    subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + cmd,
+                   cwd=cwd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    total, fns = annotate(out, False)
+    if inclusive:
+        fns = annotate(out, True)[1]
+    os.remove(out)
+    return total, fns
+
+
+def pick(fns, *keys):
+    return sum(v for k, v in fns.items() if any(s in k for s in keys))
+
+
+def log_value(log, pattern):
+    m = re.findall(pattern, open(log).read())
+    return float(m[-1]) if m else None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lmp", default=os.environ.get("LMP", os.path.join(ROOT, "build", "lmp")))
+    ap.add_argument("--cases", default="contact,platen,scene",
+                    help="comma list of contact, platen, scene, membrane (the paper-scale "
+                         "membrane case takes about 30 min under valgrind)")
+    a = ap.parse_args()
+    cases = a.cases.split(",")
+    lmp = os.path.abspath(a.lmp)
+    os.makedirs(BUILD, exist_ok=True)
+    out = os.path.join(ROOT, "bench", "results", "instructions.json")
+    # results of cases not run this time are kept from the file
+    res = json.load(open(out)) if os.path.exists(out) else {}
+    res.update({"what": "valgrind callgrind instruction counts (Ir), deterministic", "lmp": lmp})
+
+    import run_all
+    # --- contact: same packing, same steps, two pair styles
+    data, _ = run_all.packing("box", 3375) if "contact" in cases else (None, None)
+    inp = os.path.join(HERE, "in.contact_ir")
+    c = {}
+    for ps in ("faz", "hz") if "contact" in cases else ():
+        log = os.path.join(BUILD, "log.ir.contact." + ps)
+        total, fns = callgrind([lmp, "-in", inp, "-var", "ps", ps, "-var", "data", data,
+                                "-log", log, "-screen", "none"], BUILD)
+        pair = pick(fns, "PairGranFazekasHistory::compute" if ps == "faz"
+                    else "PairGranHertzHistory::compute")
+        npairs = log_value(log, r"Total # of neighbors = (\d+)")
+        c[ps] = {"total_Ir": total, "pair_Ir": pair,
+                 "pair_Ir_per_neighbour_pair_step": round(pair / (500 * npairs), 1)}
+    if c:
+        c["pair_Ir_ratio_fazekas_vs_hertz_history"] = round(c["faz"]["pair_Ir"] / c["hz"]["pair_Ir"], 4)
+        res["contact"] = c
+        print("contact: pair Ir fazekas/hertz_history = %.3f (%.0f vs %.0f Ir per neighbour pair-step)"
+              % (c["pair_Ir_ratio_fazekas_vs_hertz_history"],
+                 c["faz"]["pair_Ir_per_neighbour_pair_step"], c["hz"]["pair_Ir_per_neighbour_pair_step"]))
+
+    # --- platens and cylinder (fix wall/gran zcylinder, then fix platen zcylinder)
+    plat_variants = ("wall", "platen") if "platen" in cases else ()
+    if plat_variants:
+        cyl = run_all.carve(3375, 5.25e-3, 23e-3)[0]
+        res["platen"] = {}
+    for variant in plat_variants:
+        log = os.path.join(BUILD, "log.ir.platen." + variant)
+        total, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
+                                "-var", "grains", cyl, "-var", "ztop", "0.023", "-var", "R", "0.00525",
+                                "-var", "nsteps", "300", "-var", "nrep", "1", "-var", "cyl", variant,
+                                "-log", log, "-screen", "none"], BUILD, inclusive=True)
+        # inclusive counts (with the granular model's calls); fix platen's share: the two platens ran in 600 of the 900 steps (W2, W1),
+        # the cylinder in 300 (W2); shares of the instructions of the steps they
+        # ran in (the steps cost about the same)
+        if variant == "wall":
+            plat = pick(fns, "FixPlaten::post_force")
+            cylr = pick(fns, "FixWallGran::post_force")
+            res["platen"]["platens_Ir"] = plat
+            res["platen"]["platens_percent_of_their_steps"] = round(100 * plat / (total * 600 / 900), 2)
+        else:
+            # the same two platens as in the first variant: the rest is the cylinder's
+            cylr = pick(fns, "FixPlaten::post_force") - res["platen"]["platens_Ir"]
+        res["platen"]["cylinder_" + variant] = {
+            "total_Ir": total, "cylinder_Ir": cylr,
+            "cylinder_percent_of_its_steps": round(100 * cylr / (total * 300 / 900), 2)}
+    p_ = res.get("platen", {})
+    if plat_variants:
+        p_["platens_and_platen_cylinder_percent"] = round(
+            p_["platens_percent_of_their_steps"] + p_["cylinder_platen"]["cylinder_percent_of_its_steps"], 2)
+        print("platen: two platens %.2f %% of their steps; cylinder: fix wall/gran %.2f %%, "
+              "fix platen zcylinder %.2f %%" % (p_["platens_percent_of_their_steps"],
+                                                 p_["cylinder_wall"]["cylinder_percent_of_its_steps"],
+                                                 p_["cylinder_platen"]["cylinder_percent_of_its_steps"]))
+
+    # --- the membrane's cost at the paper's scale (bench/membrane's samples,
+    # made by run_all.py --only membrane): Ir of the integration (Verlet::run,
+    # 100 + 200 steps) of B (grains + membrane + platens) against A (grains +
+    # hard cylinder + platens), the cylinder as fix wall/gran and fix platen
+    mem = os.path.join(BUILD, "data.membrane.R0.011.rings104")
+    grains = os.path.join(BUILD, "data.cylcut.27000.R0.0105.H0.046")
+    if "membrane" in cases and os.path.exists(mem) and os.path.exists(grains + ".hybrid"):
+        m = {}
+        for label, variant, cylv in (("A_wall", "A", "wall"), ("A_platen", "A", "platen"),
+                                     ("B", "B", "wall")):
+            log = os.path.join(BUILD, "log.ir.membrane." + label)
+            _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "membrane", "in.membrane_cost"),
+                                "-var", "variant", variant, "-var", "cyl", cylv, "-var", "grains", grains,
+                                "-var", "hgrains", grains + ".hybrid", "-var", "mem", mem,
+                                "-var", "ztop", "0.046", "-var", "R", "0.0105", "-var", "nwarm", "100",
+                                "-var", "nsteps", "200", "-log", log, "-screen", "none"], BUILD,
+                               inclusive=True)
+            m[label] = pick(fns, "Verlet::run")
+        res["membrane_paper_scale"] = {
+            "run_Ir": m,
+            "B_on_top_of_A_wall_percent": round(100 * (m["B"] / m["A_wall"] - 1), 1),
+            "B_on_top_of_A_platen_cylinder_percent": round(100 * (m["B"] / m["A_platen"] - 1), 1)}
+        print("membrane (paper scale): B on top of A = %+.1f %% (cylinder fix wall/gran), %+.1f %% "
+              "(cylinder fix platen zcylinder)" % (res["membrane_paper_scale"]["B_on_top_of_A_wall_percent"],
+                                                 res["membrane_paper_scale"]["B_on_top_of_A_platen_cylinder_percent"]))
+
+    # --- the triaxial scene (demo scale)
+    prep = os.path.join(ROOT, "examples", "triaxial", "out-demo")
+    if "scene" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
+        tmp = tempfile.mkdtemp(prefix="ir.scene.", dir=BUILD)
+        for f in ("prep.restart", "prep.vars"):
+            shutil.copy(os.path.join(prep, f), tmp)
+        total, fns = callgrind([lmp, "-var", "scale", "demo", "-var", "run", "c", "-var", "out", tmp,
+                                "-var", "dstrain", "0.002", "-var", "strain_max", "0.002",
+                                "-in", "in.run", "-log", os.path.join(tmp, "log"), "-screen", "none"],
+                               os.path.join(ROOT, "examples", "triaxial"))
+        shutil.rmtree(tmp)
+        parts = {"pair gran/fazekas/history": pick(fns, "PairGranFazekasHistory::"),
+                 "bond membrane": pick(fns, "BondMembrane::"),
+                 "fix membrane/pressure": pick(fns, "FixMembranePressure::"),
+                 "fix platen (2)": pick(fns, "FixPlaten::"),
+                 "fix nve/sphere (grains)": pick(fns, "FixNVESphere::"),
+                 "fix nve (nodes)": pick(fns, "FixNVE::"),
+                 "fix move + atom-style variables (sealed rings, outputs)":
+                     pick(fns, "FixMove::", "Variable::"),
+                 "neighbor lists": pick(fns, "NPair", "Neighbor::"),
+                 "memset (force clear, ...)": pick(fns, "memset")}
+        res["scene_demo_run_c"] = {"total_Ir": total,
+                                   "percent": {k: round(100 * v / total, 2) for k, v in parts.items()}}
+        for k, v in res["scene_demo_run_c"]["percent"].items():
+            print("scene: %-58s %6.2f %%" % (k, v))
+    res["commit"] = commit()
+    res["machine"] = machine()
+    res["command"] = ("/usr/bin/python3 bench/instructions/ir_breakdown.py --lmp " +
+                      os.path.relpath(lmp, ROOT) + " --cases " + a.cases)
+    json.dump(res, open(out, "w"), indent=1)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
