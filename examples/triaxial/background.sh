@@ -8,8 +8,10 @@
 # where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19),
 # AFTER_PID (wait until that process has ended before starting: to chain
 # onto a preparation already running).
-# Each launch runs copies of in.prepare and in.run frozen in out-<scale>/frozen/
-# (LAMMPS rereads its input file at every "jump SELF", so an edit of the
+# Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
+# in.run, the files they include (in.seal, in.guard, scale.<scale>) and the
+# parameter file, frozen at the launch (LAMMPS rereads its input file at every
+# "jump SELF" and a resumed stage includes in.seal again, so an edit of the
 # inputs must not reach a running job) and writes numbered logs
 # out-<scale>/log.prepare.<launch> and log.run_<X>.<launch>; the state of the
 # whole chain is in out-<scale>/background.log.
@@ -30,23 +32,25 @@ if [ -n "$AFTER_PID" ]; then
 fi
 bash gen.sh "$scale" /usr/bin/python3 > /dev/null
 launch=$(date +%Y%m%d-%H%M%S)
-mkdir -p "$out/frozen/$launch"
-cp in.prepare in.run "$out/frozen/$launch/"
-frozen=out-$scale/frozen/$launch
+frozen=$out/frozen/$launch
+mkdir -p "$frozen"
+cp in.prepare in.run in.seal "scale.$scale" ../../potentials/fazekas2005.params "$frozen/"
+[ -f in.guard ] && cp in.guard "$frozen/"
 say() { echo "$(date '+%F %T') $*" >> "$out/background.log"; }
 say "launch $launch: pid $$, lmp $lmp, NP $NP, nice $NICE, runs $runs to $strain"
 if [ ! -f "$out/prep.restart" ]; then
   say "preparation: log.prepare.$launch"
-  nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -in "$frozen/in.prepare" \
-      -log "$out/log.prepare.$launch" > "$out/screen.prepare.$launch" 2>&1 \
+  (cd "$frozen" && nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var out "$out" \
+      -var pdir "$frozen" -in in.prepare -log "$out/log.prepare.$launch" > "$out/screen.prepare.$launch" 2>&1) \
       || { say "preparation FAILED (rc $?)"; exit 1; }
   grep '^PREP' "$out/log.prepare.$launch" >> "$out/background.log" || true
 fi
 [ -f "$out/prep.restart" ] || { say "no prep.restart after the preparation"; exit 1; }
 for r in $runs; do
   say "run $r: log.run_$r.$launch"
-  nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var run "$r" -var strain_max "$strain" \
-      -in "$frozen/in.run" -log "$out/log.run_$r.$launch" > "$out/screen.run_$r.$launch" 2>&1 \
+  (cd "$frozen" && nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var out "$out" \
+      -var pdir "$frozen" -var run "$r" -var strain_max "$strain" \
+      -in in.run -log "$out/log.run_$r.$launch" > "$out/screen.run_$r.$launch" 2>&1) \
       || { say "run $r FAILED (rc $?)"; exit 1; }
   grep '^PROGRESS' "$out/log.run_$r.$launch" | tail -1 >> "$out/background.log" || true
 done
