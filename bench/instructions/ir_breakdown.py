@@ -18,7 +18,9 @@ Cases (each a separate valgrind run, a few minutes in all):
   scene    examples/triaxial demo run (c) for 0.2 % strain from its
            preparation (examples/triaxial/out-demo/prep.restart must exist:
            bash examples/triaxial/run.sh demo): Ir share of each style
-  membrane (--membrane) bench/membrane at the paper's scale, 100 + 200 steps:
+  platen_paper  the platen case on bench/membrane's paper-size sample (23,901
+           grains), 100 steps per phase
+  membrane bench/membrane at the paper's scale, 100 + 200 steps:
            Ir of the integration with the membrane (B) against the grains in
            the hard cylinder (A), the cylinder both ways
 Writes bench/results/instructions.json.
@@ -73,7 +75,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--lmp", default=os.environ.get("LMP", os.path.join(ROOT, "build", "lmp")))
     ap.add_argument("--cases", default="contact,platen,scene",
-                    help="comma list of contact, platen, scene, membrane (the paper-scale "
+                    help="comma list of contact, platen, platen_paper, scene, membrane (the paper-scale "
                          "membrane case takes about 30 min under valgrind)")
     a = ap.parse_args()
     cases = a.cases.split(",")
@@ -138,6 +140,33 @@ def main():
               "fix platen zcylinder %.2f %%" % (p_["platens_percent_of_their_steps"],
                                                  p_["cylinder_wall"]["cylinder_percent_of_its_steps"],
                                                  p_["cylinder_platen"]["cylinder_percent_of_its_steps"]))
+
+    # --- platens and cylinder at the paper's scale (bench/membrane's carved
+    # sample, made by run_all.py --only membrane), 100 steps per phase: Ir per
+    # step of the fixes (inclusive) against the integration's (Verlet::run / 300)
+    grains = os.path.join(BUILD, "data.cylcut.27000.R0.0105.H0.046")
+    if "platen_paper" in cases and os.path.exists(grains):
+        pp, plat = {}, None
+        for variant in ("wall", "platen"):
+            log = os.path.join(BUILD, "log.ir.platen_paper." + variant)
+            _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
+                                "-var", "grains", grains, "-var", "ztop", "0.046", "-var", "R", "0.0105",
+                                "-var", "nsteps", "100", "-var", "nrep", "1", "-var", "cyl", variant,
+                                "-log", log, "-screen", "none"], BUILD, inclusive=True)
+            step = pick(fns, "Verlet::run") / 300.0
+            if variant == "wall":
+                plat = pick(fns, "FixPlaten::post_force")
+                pp["platens_percent_of_step"] = round(100 * plat / 200.0 / step, 2)
+                cylr = pick(fns, "FixWallGran::post_force")
+            else:
+                cylr = pick(fns, "FixPlaten::post_force") - plat
+            pp["cylinder_" + variant + "_percent_of_step"] = round(100 * cylr / 100.0 / step, 2)
+        pp["platens_and_platen_cylinder_percent"] = round(
+            pp["platens_percent_of_step"] + pp["cylinder_platen_percent_of_step"], 2)
+        res["platen_paper_scale"] = pp
+        print("platen (paper scale): two platens %.2f %% of a step; cylinder: fix wall/gran %.2f %%, "
+              "fix platen zcylinder %.2f %%" % (pp["platens_percent_of_step"], pp["cylinder_wall_percent_of_step"],
+                                               pp["cylinder_platen_percent_of_step"]))
 
     # --- the membrane's cost at the paper's scale (bench/membrane's samples,
     # made by run_all.py --only membrane): Ir of the integration (Verlet::run,
