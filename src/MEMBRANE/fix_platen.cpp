@@ -50,6 +50,23 @@ using namespace Granular_NS;
 using namespace FixConst;
 using namespace MathExtra;
 
+/* signed distance of the centre xi from the wall, > 0 on the sample's side:
+   (xi - p).n for a plane through the pivot p, p[2] - rho for the cylinder of
+   radius p[2] about (p[0], p[1]) (rx, ry: xi - p in x and y; rho only for
+   the cylinder).  The one formula of post_force() and build_candidates() */
+
+static inline double wall_distance(const double *xi, const double *p, const double *n, int cyl,
+                                   double &rx, double &ry, double &rho)
+{
+  rx = xi[0] - p[0];
+  ry = xi[1] - p[1];
+  if (cyl) {
+    rho = sqrt(rx * rx + ry * ry);
+    return p[2] - rho;
+  }
+  return rx * n[0] + ry * n[1] + (xi[2] - p[2]) * n[2];
+}
+
 static constexpr int NVALUES = 19;     // length of the global output vector
 static constexpr int NRESTART = 12;    // doubles in the global restart record
 static const char *const modename[] = {"fixed", "velocity", "force"};
@@ -544,8 +561,7 @@ void FixPlaten::post_force(int /*vflag*/)
   // arrays, the plane distance first, everything else only near the plane
   // (members copied to locals: the history stores below could alias them)
   const double *xx = (nlocal > 0) ? &x[0][0] : nullptr;
-  const double n0 = normal[0], n1 = normal[1], n2 = normal[2];
-  const double px = x0, py = y0, pz = zp;
+  const double nl[3] = {normal[0], normal[1], normal[2]};
   const int full_clear = update->setupflag;
   if (cand_valid) {
     // the most the plane can have moved at a local atom since the list was made
@@ -569,14 +585,8 @@ void FixPlaten::post_force(int /*vflag*/)
   for (int k = 0; k < nscan; k++) {
     const int i = idx ? idx[k] : k;
     const double ri = radius[i];
-    double d, rx = 0.0, ry = 0.0, rho = 0.0;
-    if (cyl) {    // inside the cylinder of radius zp about (x0, y0)
-      rx = xx[3 * i] - px;
-      ry = xx[3 * i + 1] - py;
-      rho = sqrt(rx * rx + ry * ry);
-      d = pz - rho;
-    } else
-      d = (xx[3 * i] - px) * n0 + (xx[3 * i + 1] - py) * n1 + (xx[3 * i + 2] - pz) * n2;
+    double rx, ry, rho = 0.0;
+    const double d = wall_distance(&xx[3 * i], pivot, nl, cyl, rx, ry, rho);
 
     // far from the plane (or through it): no contact, history cleared.  An
     // atom leaves a contact at d = r, so a history can only be non-zero for
@@ -741,14 +751,16 @@ void FixPlaten::build_candidates()
   const double *xx = (nlocal > 0) ? &atom->x[0][0] : nullptr;
   const double *radius = atom->radius;
   const double skin = neighbor->skin;
-  const double n0 = normal[0], n1 = normal[1], n2 = normal[2];
+  const double pivot[3] = {x0, y0, zp};
+  const int cyl = (side == 0);
   double rmax2 = 0.0;
   ncand = 0;
   for (int i = 0; i < nlocal; i++) {
-    const double r0 = xx[3 * i] - x0, r1 = xx[3 * i + 1] - y0, r2 = xx[3 * i + 2] - zp;
-    const double d = side ? r0 * n0 + r1 * n1 + r2 * n2 : zp - sqrt(r0 * r0 + r1 * r1);
+    double rx, ry, rho;
+    const double d = wall_distance(&xx[3 * i], pivot, normal, cyl, rx, ry, rho);
     if (d < 2.0 * radius[i] + skin) cand[ncand++] = i;
-    const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+    const double rz = xx[3 * i + 2] - zp;
+    const double rr = rx * rx + ry * ry + rz * rz;
     if (rr > rmax2) rmax2 = rr;
   }
   cand_zp = zp;

@@ -100,14 +100,14 @@ class FixPlaten : public Fix {
   // and the largest pivot distance of a local atom at that time
   int *cand;
   int ncand, maxcand, cand_valid;
+  double cand_zp, cand_normal[3], cand_rmax;
   int scan_all;    // 1: every local atom every step (keyword scan all)
+  void build_candidates();
 
   // sealed end ring (keyword seal): atoms of this group kept on the plane
   int sealgroup, sealbit;
   void seal_atoms(int setz);
   void parse_seal(const char *);
-  double cand_zp, cand_normal[3], cand_rmax;
-  void build_candidates();
 
   int parse_mode(int, char **);
   int parse_model(class Granular_NS::GranularModel *, int, char **, int);
