@@ -13,8 +13,8 @@ Cases (each a separate valgrind run, a few minutes in all):
            compute per neighbour pair and per contact-step
   platen   bench/platen/in.platen_cost (2,685 grains, 300 steps each of
            platens + cylinder, platens, none), the cylinder as fix wall/gran
-           zcylinder and as fix platen zcylinder: Ir of the platens and of the
-           cylinder (+ GranularModel) as % of the instructions of their steps
+           zcylinder and as fix platen zcylinder: Ir per step of the platens
+           and of the cylinder (inclusive of the granular model) in % of a step
   scene    examples/triaxial demo run (c) for 0.2 % strain from its
            preparation (examples/triaxial/out-demo/prep.restart must exist:
            bash examples/triaxial/run.sh demo): Ir share of each style
@@ -71,6 +71,33 @@ def log_value(log, pattern):
     return float(m[-1]) if m else None
 
 
+def platen_case(lmp, grains, ztop, R, nsteps, tag):
+    """bench/platen/in.platen_cost (nsteps each of platens + cylinder, platens,
+    none), the cylinder as fix wall/gran zcylinder and as fix platen zcylinder:
+    inclusive Ir per step of the two platens and of the cylinder, in % of the
+    integration's Ir per step (Verlet::run over the 3 nsteps steps)"""
+    pp, plat = {}, None
+    for variant in ("wall", "platen"):
+        log = os.path.join(BUILD, "log.ir.platen.%s.%s" % (tag, variant))
+        _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
+                            "-var", "grains", grains, "-var", "ztop", ztop, "-var", "R", R,
+                            "-var", "nsteps", str(nsteps), "-var", "nrep", "1", "-var", "cyl", variant,
+                            "-log", log, "-screen", "none"], BUILD, inclusive=True)
+        step = pick(fns, "Verlet::run") / (3.0 * nsteps)
+        if variant == "wall":
+            # the platens run in 2 nsteps steps (W2, W1), the cylinder in nsteps (W2)
+            plat = pick(fns, "FixPlaten::post_force")
+            pp["platens_percent_of_step"] = round(100 * plat / (2.0 * nsteps) / step, 2)
+            cylr = pick(fns, "FixWallGran::post_force")
+        else:
+            # the same two platens as with fix wall/gran: the rest is the cylinder's
+            cylr = pick(fns, "FixPlaten::post_force") - plat
+        pp["cylinder_%s_percent_of_step" % variant] = round(100 * cylr / nsteps / step, 2)
+    pp["platens_and_platen_cylinder_percent"] = round(
+        pp["platens_percent_of_step"] + pp["cylinder_platen_percent_of_step"], 2)
+    return pp
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--lmp", default=os.environ.get("LMP", os.path.join(ROOT, "build", "lmp")))
@@ -107,66 +134,23 @@ def main():
               % (c["pair_Ir_ratio_fazekas_vs_hertz_history"],
                  c["faz"]["pair_Ir_per_neighbour_pair_step"], c["hz"]["pair_Ir_per_neighbour_pair_step"]))
 
-    # --- platens and cylinder (fix wall/gran zcylinder, then fix platen zcylinder)
-    plat_variants = ("wall", "platen") if "platen" in cases else ()
-    if plat_variants:
+    # --- platens and cylinder, at 1/8 of the paper's scale and at its scale
+    if "platen" in cases:
         cyl = run_all.carve(3375, 5.25e-3, 23e-3)[0]
-        res["platen"] = {}
-    for variant in plat_variants:
-        log = os.path.join(BUILD, "log.ir.platen." + variant)
-        total, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
-                                "-var", "grains", cyl, "-var", "ztop", "0.023", "-var", "R", "0.00525",
-                                "-var", "nsteps", "300", "-var", "nrep", "1", "-var", "cyl", variant,
-                                "-log", log, "-screen", "none"], BUILD, inclusive=True)
-        # inclusive counts (with the granular model's calls); fix platen's share: the two platens ran in 600 of the 900 steps (W2, W1),
-        # the cylinder in 300 (W2); shares of the instructions of the steps they
-        # ran in (the steps cost about the same)
-        if variant == "wall":
-            plat = pick(fns, "FixPlaten::post_force")
-            cylr = pick(fns, "FixWallGran::post_force")
-            res["platen"]["platens_Ir"] = plat
-            res["platen"]["platens_percent_of_their_steps"] = round(100 * plat / (total * 600 / 900), 2)
-        else:
-            # the same two platens as in the first variant: the rest is the cylinder's
-            cylr = pick(fns, "FixPlaten::post_force") - res["platen"]["platens_Ir"]
-        res["platen"]["cylinder_" + variant] = {
-            "total_Ir": total, "cylinder_Ir": cylr,
-            "cylinder_percent_of_its_steps": round(100 * cylr / (total * 300 / 900), 2)}
-    p_ = res.get("platen", {})
-    if plat_variants:
-        p_["platens_and_platen_cylinder_percent"] = round(
-            p_["platens_percent_of_their_steps"] + p_["cylinder_platen"]["cylinder_percent_of_its_steps"], 2)
-        print("platen: two platens %.2f %% of their steps; cylinder: fix wall/gran %.2f %%, "
-              "fix platen zcylinder %.2f %%" % (p_["platens_percent_of_their_steps"],
-                                                 p_["cylinder_wall"]["cylinder_percent_of_its_steps"],
-                                                 p_["cylinder_platen"]["cylinder_percent_of_its_steps"]))
-
-    # --- platens and cylinder at the paper's scale (bench/membrane's carved
-    # sample, made by run_all.py --only membrane), 100 steps per phase: Ir per
-    # step of the fixes (inclusive) against the integration's (Verlet::run / 300)
+        res["platen"] = platen_case(lmp, cyl, "0.023", "0.00525", 300, "quick")
+        res["platen"]["grains"] = 2685
     grains = os.path.join(BUILD, "data.cylcut.27000.R0.0105.H0.046")
     if "platen_paper" in cases and os.path.exists(grains):
-        pp, plat = {}, None
-        for variant in ("wall", "platen"):
-            log = os.path.join(BUILD, "log.ir.platen_paper." + variant)
-            _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
-                                "-var", "grains", grains, "-var", "ztop", "0.046", "-var", "R", "0.0105",
-                                "-var", "nsteps", "100", "-var", "nrep", "1", "-var", "cyl", variant,
-                                "-log", log, "-screen", "none"], BUILD, inclusive=True)
-            step = pick(fns, "Verlet::run") / 300.0
-            if variant == "wall":
-                plat = pick(fns, "FixPlaten::post_force")
-                pp["platens_percent_of_step"] = round(100 * plat / 200.0 / step, 2)
-                cylr = pick(fns, "FixWallGran::post_force")
-            else:
-                cylr = pick(fns, "FixPlaten::post_force") - plat
-            pp["cylinder_" + variant + "_percent_of_step"] = round(100 * cylr / 100.0 / step, 2)
-        pp["platens_and_platen_cylinder_percent"] = round(
-            pp["platens_percent_of_step"] + pp["cylinder_platen_percent_of_step"], 2)
-        res["platen_paper_scale"] = pp
-        print("platen (paper scale): two platens %.2f %% of a step; cylinder: fix wall/gran %.2f %%, "
-              "fix platen zcylinder %.2f %%" % (pp["platens_percent_of_step"], pp["cylinder_wall_percent_of_step"],
-                                               pp["cylinder_platen_percent_of_step"]))
+        res["platen_paper_scale"] = platen_case(lmp, grains, "0.046", "0.0105", 100, "paper")
+        res["platen_paper_scale"]["grains"] = 23901
+    for case, key, label in (("platen", "platen", "1/8 scale"),
+                             ("platen_paper", "platen_paper_scale", "paper scale")):
+        if case in cases and key in res:
+            pp = res[key]
+            print("platen (%s): two platens %.2f %% of a step; cylinder: fix wall/gran %.2f %%, "
+                  "fix platen zcylinder %.2f %%" % (label, pp["platens_percent_of_step"],
+                                                   pp["cylinder_wall_percent_of_step"],
+                                                   pp["cylinder_platen_percent_of_step"]))
 
     # --- the membrane's cost at the paper's scale (bench/membrane's samples,
     # made by run_all.py --only membrane): Ir of the integration (Verlet::run,
