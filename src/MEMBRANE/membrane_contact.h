@@ -105,19 +105,52 @@ namespace MembraneContact {
     }
   }
 
+  /* energy stored in a contact: the Hertz spring (the integral of
+     kn delta^(3/2), 2/5 kn delta^(5/2)) and the tangential spring
+     1/2 kt |xi|^2 */
+
+  static inline double elastic_energy(double kn, double kt, double delta, const double *xi)
+  {
+    const double en = delta > 0.0 ? 0.4 * kn * delta * delta * sqrt(delta) : 0.0;
+    return en + 0.5 * kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+  }
+
+  /* energy one contact dissipates in a step dt: the work the contact force
+     takes from the bodies' relative motion minus what its springs store.
+     Normal: (fe - fn) vn dt with fe = kn delta^(3/2) the elastic force and
+     fn the clamped force (gn delta^(1/2) vn^2 dt while it is not clamped,
+     fe vn dt when the clamp holds it at zero).  Tangential: -fs.(vt + wl) dt
+     - kt/2 (|xi_new|^2 - |xi_old|^2) (dxi2), which is gt_eff |vt|^2 dt
+     while it sticks and the Coulomb and |xi| caps' loss when it slides; wl
+     is the difference between the torques' power and fs.vt that comes from
+     their lever arms r - delta/2 (LAMMPS's GranularModel) against the
+     velocity's lever arms r: (delta/2) (omega_i + omega_j) x n for two
+     spheres, (delta/2) omega_i x n for a wall. */
+
+  static inline double dissipated_energy(double fe, double fn, double vn, const double *fs,
+                                         const double *vt, const double *wl, double kt,
+                                         double dxi2, double dt)
+  {
+    const double pt = fs[0] * (vt[0] + wl[0]) + fs[1] * (vt[1] + wl[1]) + fs[2] * (vt[2] + wl[2]);
+    return ((fe - fn) * vn - pt) * dt - 0.5 * kt * dxi2;
+  }
+
   /* tangential force fs (3) from the displacement xi (3, updated in place
      when update != 0), the unit normal n, the relative tangential velocity
      at the contact point vt (3, in the plane of n), the clamped normal
-     force fn and the effective dashpot coefficient gteff */
+     force fn and the effective dashpot coefficient gteff.  dxi2 (may be
+     null) gets |xi_new|^2 - |xi_old|^2 of the update (0 without one). */
 
   static inline void tangential_force(double kt, double gteff, double mu, double fn,
                                       const double *n, const double *vt, double dt, int update,
-                                      double *xi, double *fs)
+                                      double *xi, double *fs, double *dxi2 = nullptr)
   {
     // work on local copies: one load and one store of the history
     double x0 = xi[0], x1 = xi[1], x2 = xi[2];
     const double fsmax = mu * fn;
+    if (dxi2) *dxi2 = 0.0;
     if (update) {
+      if (dxi2) *dxi2 = -(x0 * x0 + x1 * x1 + x2 * x2);
       // rotate xi into the current contact plane, keeping its length; skipped
       // when its normal component changes the force by < 1e-10 mu fn (as
       // LAMMPS's linear_history does)
@@ -149,6 +182,7 @@ namespace MembraneContact {
       // sliding: |xi| <= mu fn / kt, i.e. kt |xi| <= mu fn (no division
       // unless the contact slides)
       cap_length(x0, x1, x2, kt, fsmax);
+      if (dxi2) *dxi2 += x0 * x0 + x1 * x1 + x2 * x2;
       xi[0] = x0;
       xi[1] = x1;
       xi[2] = x2;
@@ -171,13 +205,21 @@ namespace MembraneContact {
      the law above.  rsq = |xi - xj|^2 < (radi + radj)^2 must hold.
      gteff is the tangential dashpot (contact_damping()).
      Output: force on i (fij, j gets -fij), torques on i and j, the normal
-     force magnitude (fnout) and the tangential force (fsout, may be null). */
+     force magnitude (fnout) and the tangential force (fsout, may be null).
+     With en (may be null): en->elastic = the contact's stored energy after
+     the step, en->dissipated += the energy it dissipated in the step (only
+     when update != 0). */
+
+  struct Energy {
+    double elastic, dissipated;
+  };
 
   static inline void pair_contact(const Coeffs &c, double gteff, double dt, int update,
                                   const double *del, double rsq, double radi, double radj,
                                   const double *vi, const double *vj, const double *omi,
                                   const double *omj, double *xi, double *fij, double *tori,
-                                  double *torj, double &fnout, double *fsout)
+                                  double *torj, double &fnout, double *fsout,
+                                  Energy *en = nullptr)
   {
     const double r = sqrt(rsq);
     const double rinv = 1.0 / r;
@@ -194,8 +236,19 @@ namespace MembraneContact {
                           vr[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])};
 
     const double fn = normal_force(c.kn, c.gn, delta, vn);
-    double fs[3];
-    tangential_force(c.kt, gteff, c.mu, fn, n, vt, dt, update, xi, fs);
+    double fs[3], dxi2;
+    tangential_force(c.kt, gteff, c.mu, fn, n, vt, dt, update, xi, fs, en ? &dxi2 : nullptr);
+    if (en) {
+      en->elastic = elastic_energy(c.kn, c.kt, delta, xi);
+      if (update) {
+        const double h = 0.5 * delta;
+        const double ws[3] = {omi[0] + omj[0], omi[1] + omj[1], omi[2] + omj[2]};
+        const double wl[3] = {h * (ws[1] * n[2] - ws[2] * n[1]), h * (ws[2] * n[0] - ws[0] * n[2]),
+                              h * (ws[0] * n[1] - ws[1] * n[0])};
+        en->dissipated += dissipated_energy(c.kn * delta * sqrt(delta), fn, vn, fs, vt, wl, c.kt,
+                                            dxi2, dt);
+      }
+    }
 
     fij[0] = fn * n[0] + fs[0];
     fij[1] = fn * n[1] + fs[1];

@@ -23,9 +23,11 @@
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -46,15 +48,47 @@ static const char cite_membrane[] =
 /* ---------------------------------------------------------------------- */
 
 PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE)
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE),
+    dissipation_flag(0), dissipated(0.0), dissipated_total(0.0)
 {
   size_history = MembraneContact::NHISTORY;
   single_extra = 6;
+  // compute pair gran/fazekas/history: the energy dissipated so far
+  nextra = 1;
+  pvector = new double[nextra];
+  pvector[0] = 0.0;
+  stable_history_id();
+}
+
+/* ----------------------------------------------------------------------
+   The ID of the FixNeighHistory that holds the contact history carries the
+   pair's instance number, counted over the whole process (Pair::instance_me,
+   LAMMPS 4Feb2025).  After 'clear', a second pair_style, or in a second
+   LAMMPS instance of a library process, it differs from the ID written in a
+   restart file, and read_restart then drops the history without a warning
+   (the log only says "Unused restart file peratom fix info").  Number this
+   style's history fix with the smallest number not in use instead: 0 for a
+   lone pair style, the same in every process.
+------------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::stable_history_id()
+{
+  int k = 0;
+  while (k != instance_me &&
+         (modify->get_fix_by_id("NEIGH_HISTORY_HH_DUMMY" + std::to_string(k)) ||
+          modify->get_fix_by_id("NEIGH_HISTORY_HH" + std::to_string(k))))
+    k++;
+  if (k == instance_me) return;
+  modify->delete_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me));
+  instance_me = k;
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
 }
 
 PairGranFazekasHistory::~PairGranFazekasHistory()
 {
   memory->destroy(params);
+  delete[] pvector;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -81,23 +115,45 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   update_rigid_masses();
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  compute_loop(0, list->inum, atom->f, atom->torque,
-               [&](int i, int j, const double *fij, const double *del) {
-                 if (evflag)
-                   ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2], del[0],
-                                del[1], del[2]);
-               });
+  dissipated += compute_loop_energy(
+      0, list->inum, atom->f, atom->torque,
+      [&](int i, int j, const double *fij, const double *del, double evdwl) {
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1], fij[2], del[0],
+                       del[1], del[2]);
+      });
+  sum_dissipated();
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/fazekas/history [tdamp stable|literal]
+   the energy dissipated so far over all ranks, for compute pair (which sums
+   pvector over the ranks: rank 0 holds it) and the restart file (written
+   by rank 0); one reduction per step, only while it is tallied
+------------------------------------------------------------------------- */
+
+void PairGranFazekasHistory::sum_dissipated()
+{
+  if (dissipation_flag) MPI_Allreduce(&dissipated, &dissipated_total, 1, MPI_DOUBLE, MPI_SUM, world);
+  pvector[0] = comm->me == 0 ? dissipated_total : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style gran/fazekas/history [tdamp stable|literal] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::settings(int narg, char **arg)
 {
   tdamp = MembraneContact::STABLE;
+  dissipation_flag = 0;
   int iarg = 0;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "dissipation") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history dissipation", error);
+      dissipation_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+      continue;
+    }
     if (strcmp(arg[iarg], "tdamp") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history tdamp", error);
@@ -200,15 +256,38 @@ double PairGranFazekasHistory::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+// restart settings: tdamp + RESTART_V2, then the dissipation flag and the
+// energy dissipated so far (summed over the ranks; rank 0 carries it on).
+// Files of the first format hold tdamp (0 or 1) alone.
+static constexpr int RESTART_V2 = 16;
+
 void PairGranFazekasHistory::write_restart_settings(FILE *fp)
 {
-  fwrite(&tdamp, sizeof(int), 1, fp);
+  const int code = tdamp + RESTART_V2;
+  fwrite(&code, sizeof(int), 1, fp);
+  fwrite(&dissipation_flag, sizeof(int), 1, fp);
+  fwrite(&dissipated_total, sizeof(double), 1, fp);
 }
 
 void PairGranFazekasHistory::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &tdamp, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&tdamp, 1, MPI_INT, 0, world);
+  int code = 0;
+  double total = 0.0;
+  dissipation_flag = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
+    if (code >= RESTART_V2) {
+      utils::sfread(FLERR, &dissipation_flag, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &total, sizeof(double), 1, fp, nullptr, error);
+    }
+  }
+  MPI_Bcast(&code, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dissipation_flag, 1, MPI_INT, 0, world);
+  tdamp = code >= RESTART_V2 ? code - RESTART_V2 : code;
+  MPI_Bcast(&total, 1, MPI_DOUBLE, 0, world);
+  dissipated_total = total;
+  dissipated = comm->me == 0 ? total : 0.0;
+  pvector[0] = comm->me == 0 ? total : 0.0;
 }
 
 void PairGranFazekasHistory::write_restart(FILE *fp)

@@ -46,9 +46,15 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
  protected:
   MembraneContact::Coeffs **params;    // per type pair
   int tdamp;                           // MembraneContact::STABLE or LITERAL
+  int dissipation_flag;                // 1: tally the dissipated energy
+  double dissipated;                   // energy dissipated by this rank's contacts
+  double dissipated_total;             // the sum over all ranks (pvector[0] on rank 0)
+
+  void sum_dissipated();
 
   void allocate_params();
   void update_rigid_masses();
+  void stable_history_id();
 
   // effective mass of a pair; a frozen partner (fix freeze) counts as infinite
   double pair_meff(int i, int j) const
@@ -66,9 +72,12 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
   // the pair loop over ilist[iifrom..iito), written once for the serial and
   // the OpenMP style; f and torque are the (per-thread) accumulators and
-  // tally(i, j, fij, del) does the energy/virial bookkeeping
-  template <class Tally>
-  void compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
+  // tally(i, j, fij, del, evdwl) does the energy/virial bookkeeping.  With
+  // ENERGY, evdwl is the contact's stored energy (0 otherwise) and the loop
+  // returns the energy its contacts dissipated in this step (each pair once
+  // over all ranks: half of a pair with a ghost when newton_pair is off)
+  template <bool ENERGY, class Tally>
+  double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
   {
     const int update_history = update->setupflag ? 0 : 1;
     double *const *x = atom->x;
@@ -90,6 +99,8 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
     const int mode = tdamp;
     constexpr int NH = MembraneContact::NHISTORY;
     double del[3], fij[3], tori[3], torj[3], fn;
+    double dissip = 0.0;
+    MembraneContact::Energy en = {0.0, 0.0};
 
     for (int ii = iifrom; ii < iito; ii++) {
       const int i = ilist[ii];
@@ -119,6 +130,10 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         if (rsq >= radsum * radsum) {
           if (touch[jj]) {    // the contact just opened: forget it
             touch[jj] = 0;
+            // the tangential spring's energy is lost with it
+            if (ENERGY && update_history)
+              dissip += (newton_pair || j < nlocal ? 0.5 : 0.25) * ci[type[j]].kt *
+                  (history[0] * history[0] + history[1] * history[1] + history[2] * history[2]);
             for (int k = 0; k < NH; k++) history[k] = 0.0;
           }
           continue;
@@ -131,7 +146,13 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         });
         MembraneContact::pair_contact(c, gteff, dtl, update_history, del, rsq, radi, radj, v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
-                                      nullptr);
+                                      nullptr, ENERGY ? &en : nullptr);
+        if (ENERGY) {
+          const double w = (newton_pair || j < nlocal) ? factor_lj : 0.5 * factor_lj;
+          dissip += w * en.dissipated;
+          en.dissipated = 0.0;
+          en.elastic *= factor_lj;
+        }
         if (factor_lj != 1.0)
           for (int k = 0; k < 3; k++) {
             fij[k] *= factor_lj;
@@ -152,7 +173,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
           torque[j][1] += torj[1];
           torque[j][2] += torj[2];
         }
-        tally(i, j, fij, del);
+        tally(i, j, fij, del, en.elastic);
       }
       f[i][0] += fi[0];
       f[i][1] += fi[1];
@@ -161,6 +182,20 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
       torque[i][1] += ti[1];
       torque[i][2] += ti[2];
     }
+    return dissip;
+  }
+
+  // the loop with or without the energy bookkeeping; returns the energy
+  // dissipated (0 unless the dissipation is tallied)
+  template <class Tally>
+  double compute_loop_energy(int iifrom, int iito, double *const *f, double *const *torque,
+                             Tally tally)
+  {
+    if (dissipation_flag) return compute_loop<true>(iifrom, iito, f, torque, tally);
+    if (eflag_either) compute_loop<true>(iifrom, iito, f, torque, tally);
+    else
+      compute_loop<false>(iifrom, iito, f, torque, tally);
+    return 0.0;
   }
 };
 

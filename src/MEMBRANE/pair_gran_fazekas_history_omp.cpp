@@ -53,16 +53,22 @@ void PairGranFazekasHistoryOMP::compute(int eflag, int vflag)
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
     const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-    compute_loop(ifrom, ito, thr->get_f(), thr->get_torque(),
-                 [&](int i, int j, const double *fij, const double *del) {
-                   if (evflag)
-                     ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1],
-                                      fij[2], del[0], del[1], del[2], thr);
-                 });
+    const double d = compute_loop_energy(
+        ifrom, ito, thr->get_f(), thr->get_torque(),
+        [&](int i, int j, const double *fij, const double *del, double evdwl) {
+          if (evflag)
+            ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1], fij[2],
+                             del[0], del[1], del[2], thr);
+        });
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    dissipated += d;
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
+  sum_dissipated();
 }
 
 double PairGranFazekasHistoryOMP::memory_usage()

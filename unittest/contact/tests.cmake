@@ -4,6 +4,8 @@ membrane_add_test(test_contact_law SOURCES ${_cdir}/test_contact_law.cpp LABELS 
 membrane_add_test(test_contact_physics SOURCES ${_cdir}/test_contact_physics.cpp LABELS contact)
 membrane_add_test(test_contact_invariance SOURCES ${_cdir}/test_contact_invariance.cpp
   NP 1 2 4 LABELS contact)
+membrane_add_test(test_contact_energy SOURCES ${_cdir}/test_contact_energy.cpp
+  NP 1 2 4 LABELS contact)
 membrane_add_test(test_contact_errors SOURCES ${_cdir}/test_contact_errors.cpp LABELS contact)
 membrane_add_yaml_test(granular-pair-gran_fazekas_history.yaml test_pair_style CASES plain omp extract)
 membrane_add_yaml_test(granular-pair-gran_fazekas_history_literal.yaml test_pair_style CASES plain omp extract)
