@@ -43,13 +43,18 @@ using namespace LAMMPS_NS;
 BondMembrane::BondMembrane(LAMMPS *_lmp) : Bond(_lmp), ks(nullptr), gs(nullptr)
 {
   born_matrix_enable = 1;
+  // compute bond/local b1: the power the dashpot dissipates
+  single_extra = 1;
+  svector = new double[single_extra];
 }
 
 /* ---------------------------------------------------------------------- */
 
 BondMembrane::~BondMembrane()
 {
-  if (allocated && !copymode) {
+  if (copymode) return;
+  delete[] svector;
+  if (allocated) {
     memory->destroy(setflag);
     memory->destroy(ks);
     memory->destroy(gs);
@@ -208,7 +213,8 @@ void BondMembrane::write_data(FILE *fp)
 
 /* ----------------------------------------------------------------------
    i,j are local indices (as passed by compute bond/local): the dashpot
-   uses their current velocities
+   uses their current velocities.  svector[0] = the power the dashpot
+   dissipates, gs (rhat . dv)^2 (0 at l = 0, as its force)
 ------------------------------------------------------------------------- */
 
 double BondMembrane::single(int type, double rsq, int i, int j, double &fforce)
@@ -220,6 +226,7 @@ double BondMembrane::single(int type, double rsq, int i, int j, double &fforce)
   const double dot =
       del[0] * (v[i][0] - v[j][0]) + del[1] * (v[i][1] - v[j][1]) + del[2] * (v[i][2] - v[j][2]);
   fforce = fbond_membrane(ks[type], gs[type], rsq, dot);
+  svector[0] = rsq > 0.0 ? gs[type] * dot * dot / rsq : 0.0;
   return 0.5 * ks[type] * rsq;
 }
 

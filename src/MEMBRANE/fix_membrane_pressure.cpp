@@ -90,6 +90,8 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
   capvalue[0] = capvalue[1] = 0.0;
   pvar = capvar[0] = capvar[1] = -1;
   capflag = 0;
+  workflag = 0;
+  work_local = work_total = 0.0;
 
   parse_value(lmp, arg[3], pvalue, pstr);
 
@@ -101,6 +103,10 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
       parse_value(lmp, arg[iarg + 2], capvalue[1], capstr[1]);
       capflag = 1;
       iarg += 3;
+    } else if (strcmp(arg[iarg], "work") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/pressure work", error);
+      workflag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown fix membrane/pressure keyword: {}", arg[iarg]);
   }
@@ -118,7 +124,7 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 6;
   global_freq = 1;
   extscalar = 1;
   extvector = 0;
@@ -433,6 +439,11 @@ void FixMembranePressure::post_force(int vflag)
   const int nlocal = atom->nlocal;
   const double p = pvalue / force->nktv2p;    // pressure * area -> force units
   const double pf = -p / 6.0;                 // node force = -p N / 6
+  // work of the forces over the step that led here: f . v dt with the
+  // half-step velocities (none at the setup of a run)
+  const bool tally_work = workflag && !update->setupflag;
+  double **v = atom->v;
+  double work = 0.0;
 
   for (int n = 0; n < nfacetlist; n++) {
     const int nodes[3] = {facetlist[n][0], facetlist[n][1], facetlist[n][2]};
@@ -449,6 +460,7 @@ void FixMembranePressure::post_force(int vflag)
       f[i][0] += fn[0];
       f[i][1] += fn[1];
       f[i][2] += fn[2];
+      if (tally_work) work += fn[0] * v[i][0] + fn[1] * v[i][1] + fn[2] * v[i][2];
       if (evflag) {
         double xu[3];
         domain->unmap(x[i], image[i], xu);
@@ -458,6 +470,7 @@ void FixMembranePressure::post_force(int vflag)
       }
     }
   }
+  if (tally_work) work_local += work * update->dt;
   reduced = 0;
 }
 
@@ -502,6 +515,7 @@ void FixMembranePressure::accumulate()
     }
   }
   MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&work_local, &work_total, 1, MPI_DOUBLE, MPI_SUM, world);
   reduced = 1;
 }
 
@@ -525,12 +539,14 @@ double FixMembranePressure::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   1-3 total pressure force, 4 membrane area, 5 enclosed volume
+   1-3 total pressure force, 4 membrane area, 5 enclosed volume, 6 work of
+   the pressure forces so far (with 'work yes')
 ------------------------------------------------------------------------- */
 
 double FixMembranePressure::compute_vector(int n)
 {
   if (!reduced) accumulate();
+  if (n == 5) return work_total;
   return global[n];
 }
 
@@ -683,12 +699,20 @@ void FixMembranePressure::write_data_section(int /*mth*/, FILE *fp, int n, doubl
 // restart and migration of the per-atom facet lists
 // ----------------------------------------------------------------------
 
+// global state: -(nfacets + 1) (negative: this format) and the work so
+// far; files of the first format hold nfacets (>= 0) alone.  Called on
+// every rank (the work is summed here), written by rank 0.
+
 void FixMembranePressure::write_restart(FILE *fp)
 {
+  double work = 0.0;
+  MPI_Allreduce(&work_local, &work, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = sizeof(bigint);
+    int size = sizeof(bigint) + sizeof(double);
+    const bigint code = -(nfacets + 1);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&nfacets, sizeof(bigint), 1, fp);
+    fwrite(&code, sizeof(bigint), 1, fp);
+    fwrite(&work, sizeof(double), 1, fp);
   }
 }
 
@@ -696,7 +720,16 @@ void FixMembranePressure::write_restart(FILE *fp)
 
 void FixMembranePressure::restart(char *buf)
 {
-  nfacets = *((bigint *) buf);
+  const bigint code = *((bigint *) buf);
+  if (code >= 0) {
+    nfacets = code;
+    return;
+  }
+  nfacets = -code - 1;
+  double work;
+  memcpy(&work, buf + sizeof(bigint), sizeof(double));
+  work_local = comm->me == 0 ? work : 0.0;
+  work_total = work;
 }
 
 /* ---------------------------------------------------------------------- */

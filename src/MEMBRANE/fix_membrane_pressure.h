@@ -84,6 +84,9 @@ class FixMembranePressure : public Fix {
   int **facetlist;                 // local indices (closest images) of the 3 nodes
 
   double local[6], global[6];    // force[3], area, volume (capped), membrane volume
+  int workflag;                  // 1: tally the pressure forces' work
+  double work_local;             // work on this rank's nodes so far (rank 0: + restart)
+  double work_total;             // the sum over the ranks (at the last accumulate())
   int reduced;
   int checked;
 

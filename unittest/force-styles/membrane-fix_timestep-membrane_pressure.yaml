@@ -1,7 +1,7 @@
 ---
 lammps_version: 4 Feb 2025
 tags: generated
-date_generated: Mon Dec 14 04:10:31 2026
+date_generated: Wed Dec 16 07:36:51 2026
 epsilon: 1e-13
 skip_tests:
 prerequisites: ! |
@@ -10,7 +10,7 @@ prerequisites: ! |
 pre_commands: ! ""
 post_commands: ! |
   fix move all nve
-  fix test all membrane/pressure 5000.0 caps -6.0 4.0
+  fix test all membrane/pressure 5000.0 caps -6.0 4.0 work yes
   if "${membrane_fresh} == 1" then "read_data ${input_dir}/membrane-data.fixpressure add append fix test facets Facets"
   variable membrane_fresh delete
   variable membrane_fresh index 0
@@ -18,10 +18,10 @@ post_commands: ! |
 input_file: membrane-in.fixpressure
 natoms: 18
 run_stress: ! |-
-  -7.1065433868734658e+01 -7.0787832676777697e+01 -4.9259144808903779e+00 -9.5759463283637047e-02  9.9548481552852197e-01  1.5047478205917453e-02
-global_scalar: 70.92663327275616
+  -7.1065433868734658e+01 -7.0787832676777697e+01 -4.9259144808903779e+00 -9.5759463283637047e-02  9.9548481552852153e-01  1.5047478205917009e-02
+global_scalar: 70.92663327275618
 global_vector: ! |-
-  5 -0.021520696110030935 0.11633003213486182 0.1528153001024217 361.3259228817408 881.9319944758491
+  6 -0.021520696110031934 0.11633003213486026 0.1528153001024217 361.3259228817408 881.9319944758493 0.04734357057337705
 run_pos: ! |2
     1  5.7839921777306813e+00  1.3212615411459031e-03 -4.9429172143859050e+00
     2  2.7135318118472123e+00  4.9766409351993772e+00 -4.7496120282922369e+00

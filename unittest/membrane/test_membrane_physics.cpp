@@ -44,8 +44,8 @@ static void check_pair(const Vec &x2, const Vec &v1, const Vec &v2, const std::s
   Lmp l(MPI_COMM_SELF);
   l.cmd("newton " + newton);
   l.cmd(scene("-2e-3 2e-3 -2e-3 2e-3 -2e-3 2e-3", data, "", "membrane 0.5 1e-3"));
-  l.cmd("compute bl all bond/local engpot force dist\n"
-        "compute red all reduce sum c_bl[1] c_bl[2] c_bl[3] inputs local\n"
+  l.cmd("compute bl all bond/local engpot force dist b1\n"
+        "compute red all reduce sum c_bl[1] c_bl[2] c_bl[3] c_bl[4] inputs local\n"
         "thermo_style custom step pe ebond c_red[1] c_red[2]\nrun 0");
   auto f = l.gather("f", 3);
 
@@ -62,6 +62,11 @@ static void check_pair(const Vec &x2, const Vec &v1, const Vec &v2, const std::s
   // single() through compute bond/local: energy and r*fbond
   EXPECT_NEAR(l.var("c_red[1]"), 0.5 * KS * r2, 1e-15 * (0.5 * KS * r2) + 1e-300);
   EXPECT_NEAR(l.var("c_red[2]"), sqrt(r2) * fb, 1e-14 * fscale);
+  // b1: the power the dashpot dissipates, gs (rhat.dv)^2 = -(dashpot force).dv
+  const double pdiss = (r2 > 0.0) ? GS * dot(del, dv) * dot(del, dv) / r2 : 0.0;
+  const double pscale = std::max(GS * dot(dv, dv), 1e-300);
+  EXPECT_NEAR(l.var("c_red[4]"), pdiss, 1e-14 * pscale);
+  EXPECT_GE(l.var("c_red[4]"), 0.0);
 }
 
 TEST(BondMembrane, ForceAndDampingByHand)
@@ -412,4 +417,51 @@ TEST(FixMembranePressure, WorkEqualsPressureTimesVolumeChange)
   EXPECT_GT(std::abs(dV), 0.05 * vol[0]);    // a real deformation
   EXPECT_NEAR(work, -P * dV, 1e-12 * P * vol[0]);
   EXPECT_NEAR(pe[2] - pe[0], P * dV, 1e-12 * P * vol[0]);
+}
+
+// ------------------------------------------------------------------------
+// 'work yes': the tallied work of the pressure forces (6th vector value)
+// along the same deformation done in N steps at constant node velocities
+// (fix nve/noforce) equals -p dV; the tally takes the force at the end of
+// each step (right-point rule), so its error is first order in 1/N
+// ------------------------------------------------------------------------
+
+static double tallied_work_error(int nsteps, double &work, double &expect)
+{
+  const std::string data = path("work2.data");
+  Cyl c = make_cyl(data, 2e-3, 3e-3);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene("-4e-3 4e-3 -4e-3 4e-3 -2e-3 6e-3", data, "500.0 work yes", "zero 0"));
+  l.cmd("thermo_style custom step f_press[5] f_press[6]\nrun 0");
+  const int n = (int) l.lmp->atom->natoms;
+  auto x0 = l.gather("x", 3);
+  const double H = (c.L - 1) * c.h, eps = 0.08 * c.R, T = nsteps * 1e-6;
+  std::vector<double> v(3 * n, 0.0);
+  for (int i = c.N; i < n - c.N; ++i) {
+    const double X = x0[3 * i], Y = x0[3 * i + 1], Z = x0[3 * i + 2], th = atan2(Y, X);
+    const double rad = eps * (1 + 0.3 * cos(3 * th)) * sin(M_PI * Z / H);
+    v[3 * i] = rad * cos(th) / T;
+    v[3 * i + 1] = rad * sin(th) / T;
+    v[3 * i + 2] = 0.3 * eps * sin(2 * th) * sin(M_PI * Z / H) / T;
+  }
+  lammps_scatter_atoms(l.lmp, "v", 1, 3, v.data());
+  const double v0 = l.var("f_press[5]");
+  EXPECT_EQ(l.var("f_press[6]"), 0.0) << "no work at the setup of a run";
+  l.cmd("fix drive all nve/noforce\ntimestep 1e-6\nrun " + std::to_string(nsteps));
+  work = l.var("f_press[6]");
+  expect = -P * (l.var("f_press[5]") - v0);
+  return fabs(work - expect) / fabs(expect);
+}
+
+TEST(FixMembranePressure, TalliedWorkEqualsPressureTimesVolumeChange)
+{
+  double w1, e1, w2, e2;
+  const double err1 = tallied_work_error(100, w1, e1);
+  const double err2 = tallied_work_error(200, w2, e2);
+  printf("pressure work tally: %.6e J vs -p dV %.6e J (100 steps, rel. error %.2e), "
+         "200 steps %.2e\n",
+         w1, e1, err1, err2);
+  EXPECT_GT(fabs(e1), 0.0);
+  EXPECT_LT(err1, 1e-3);
+  EXPECT_NEAR(err1 / err2, 2.0, 0.3);    // first order
 }
