@@ -30,11 +30,13 @@
 #include "error.h"
 #include "force.h"
 #include "gran_sub_mod.h"
+#include "gran_sub_mod_fazekas.h"
 #include "granular_model.h"
 #include "group.h"
 #include "input.h"
 #include "math_const.h"
 #include "math_extra.h"
+#include "membrane_contact.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
@@ -67,15 +69,19 @@ static inline double wall_distance(const double *xi, const double *p, const doub
   return rx * n[0] + ry * n[1] + (xi[2] - p[2]) * n[2];
 }
 
-static constexpr int NVALUES = 19;     // length of the global output vector
-static constexpr int NRESTART = 12;    // doubles in the global restart record
+static constexpr int NVALUES = 24;    // length of the global output vector
+// doubles in the global restart record: format 1 (state only, 12) and
+// format 2 (state, the version 2, the cumulative energies 21, 23, 24)
+static constexpr int NRESTART_V1 = 12;
+static constexpr int NRESTART = 16;
+static constexpr int RESTART_VERSION = 2;
 static const char *const modename[] = {"fixed", "velocity", "force"};
 
 /* ---------------------------------------------------------------------- */
 
 FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(nullptr), tstr(nullptr), history_one(nullptr), cand(nullptr),
-    ncand(0), maxcand(0), cand_valid(0)
+    ncand(0), maxcand(0), cand_valid(0), sealstate(nullptr)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix platen", error);
 
@@ -105,6 +111,11 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   size_vector = NVALUES;
   global_freq = 1;
   extvector = 0;
+  // the scalar: the elastic energy of the contacts (vector 22), added to
+  // the potential energy with fix_modify energy yes
+  scalar_flag = 1;
+  extscalar = 1;
+  energy_global_flag = 1;
 
   model = new GranularModel(lmp);
   model->contact_type = WALL;
@@ -190,7 +201,11 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   size_history = model->size_history;
   if (model->beyond_contact) size_history += 1;    // touch flag
   use_history = restart_peratom = (size_history > 0) ? 1 : 0;
-  maxexchange = size_history;
+  maxexchange = size_history + 3;    // history and the seal's state
+
+  eelastic = edrive = edissip = eseal_base = eseal_local = 0.0;
+  energy_tally = energy_warned = xi_index = 0;
+  kn_e = kt_e = dzstep = 0.0;
 
   // initial state: untilted, at rest (velocity mode sets vz in setup)
   normal[0] = normal[1] = 0.0;
@@ -204,9 +219,10 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   FixPlaten::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  if (use_history)
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+    for (int m = 0; m < 3; m++) sealstate[i][m] = 0.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -220,6 +236,7 @@ FixPlaten::~FixPlaten()
   delete[] tstr;
   memory->destroy(history_one);
   memory->destroy(cand);
+  memory->destroy(sealstate);
 }
 
 /* ----------------------------------------------------------------------
@@ -320,13 +337,20 @@ int FixPlaten::modify_param(int narg, char **arg)
     bool same = (size_new == size_history) && (gm->beyond_contact == model->beyond_contact);
     for (int i = 0; same && i < NSUBMODELS; i++)
       same = (gm->sub_models[i]->name == model->sub_models[i]->name);
+    if (!same && energy_tally) {
+      // the tangential springs of the old law are dropped with its history
+      double lost = 0.0, all = 0.0;
+      for (int i = 0; i < atom->nlocal; i++) lost += lost_spring_energy(history_one[i]);
+      MPI_Allreduce(&lost, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+      edissip += all;
+    }
     delete model;
     model = gm;
     if (!same) {
       memory->destroy(history_one);
       size_history = size_new;
       use_history = restart_peratom = (size_history > 0) ? 1 : 0;
-      maxexchange = size_history;
+      maxexchange = size_history + 3;
       FixPlaten::grow_arrays(atom->nmax);
       for (int i = 0; i < atom->nlocal; i++)
         for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
@@ -422,6 +446,53 @@ void FixPlaten::init()
     model->sub_models[i]->history_index = next_index;
     next_index += model->sub_models[i]->size_history;
   }
+  set_energy_model();
+}
+
+/* ----------------------------------------------------------------------
+   the contacts' energies are tallied for the package's law only: normal
+   fazekas (F = kn delta^(3/2): the elastic energy 2/5 kn delta^(5/2)) with
+   tangential fazekas(/literal) (the spring kt, xi in the history), no
+   rolling or twisting (their torques' work is not tallied)
+------------------------------------------------------------------------- */
+
+void FixPlaten::set_energy_model()
+{
+  auto *nm = dynamic_cast<GranSubModNormalFazekas *>(model->normal_model);
+  auto *tm = dynamic_cast<GranSubModTangentialFazekas *>(model->tangential_model);
+  energy_tally = nm && tm && model->sub_models[ROLLING]->name == "none" &&
+      model->sub_models[TWISTING]->name == "none" && !model->beyond_contact;
+  if (energy_tally) {
+    kn_e = nm->get_k();
+    kt_e = tm->get_k();
+    xi_index = tm->history_index;
+  } else {
+    kn_e = kt_e = 0.0;
+    eelastic = 0.0;
+    if (!energy_warned && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix platen {}: the contacts' energy (vector 22 and 23) is tallied only for "
+                     "normal fazekas with tangential fazekas or fazekas/literal and no rolling "
+                     "or twisting; it stays 0 with this granular model",
+                     id);
+    energy_warned = 1;
+  }
+}
+
+/* energy of the tangential spring in a history that is forgotten */
+
+double FixPlaten::lost_spring_energy(const double *h) const
+{
+  if (!energy_tally) return 0.0;
+  const double *xi = h + xi_index;
+  return 0.5 * kt_e * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+}
+
+/* kinetic energy of the platen body: 1/2 M vz^2 + 1/2 I |omega|^2 */
+
+double FixPlaten::platen_ke() const
+{
+  return 0.5 * force->mvv2e * (mass * vz * vz + inertia * lensq3(omega));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -440,9 +511,26 @@ double FixPlaten::eval_target()
 void FixPlaten::setup(int vflag)
 {
   cand_valid = 0;
+  // a prescribed velocity is set by the drive: its kinetic energy is the
+  // drive's work (as that of every later change of vz in mode velocity)
+  const double ke0 = platen_ke();
   if (mode == FIXED) vz = 0.0;
   if (mode == VELOCITY) vz = eval_target();
   if (mode == FIXED || !tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
+  edrive += platen_ke() - ke0;
+  dzstep = 0.0;
+
+  // the seal's atoms: z and vz at the start, for the seal's work per step
+  if (sealbit) {
+    double **x = atom->x;
+    double **v = atom->v;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & sealbit) {
+        sealstate[i][0] = x[i][2];
+        sealstate[i][1] = v[i][2];
+        sealstate[i][2] = 0.0;
+      }
+  }
   if (nlevels_respa == 0) {
     post_force(vflag);
   } else {
@@ -510,15 +598,22 @@ void FixPlaten::drift()
 
 void FixPlaten::initial_integrate(int /*vflag*/)
 {
+  dzstep = 0.0;
   if (mode == FIXED) {
     vz = 0.0;
     omega[0] = omega[1] = omega[2] = 0.0;
     return;
   }
   if (!tiltflag) omega[0] = omega[1] = omega[2] = 0.0;
-  if (mode == VELOCITY) vz = eval_target();
+  if (mode == VELOCITY) {
+    const double ke0 = platen_ke();
+    vz = eval_target();
+    edrive += platen_ke() - ke0;
+  }
   kick();
+  const double z0 = zp;
   drift();
+  dzstep = zp - z0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -548,8 +643,11 @@ void FixPlaten::post_force(int /*vflag*/)
   const int nlocal = atom->nlocal;
   const int beyond = model->beyond_contact;
 
-  // sums on this rank: force on platen (3), torque about pivot (3), counts (2)
-  double sums[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // sums on this rank: force on platen (3), torque about pivot (3), counts
+  // (2), elastic energy now, energy dissipated in this step
+  double sums[10] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const int etally = energy_tally;
+  const int update_step = model->history_update;
 
   const double pivot[3] = {x0, y0, zp};
   double vwall[3], rc[3], rel[3], tmp[3];
@@ -596,6 +694,7 @@ void FixPlaten::post_force(int /*vflag*/)
       if (d <= 0.0) sums[7] += 1.0;
       if (use_history && (full_clear || d < 2.0 * ri)) {
         double *h = history_one[i];
+        if (etally) sums[9] += lost_spring_energy(h);    // the opened contact's spring
         for (int m = 0; m < size_history; m++)
           if (h[m] != 0.0) h[m] = 0.0;
       }
@@ -622,8 +721,10 @@ void FixPlaten::post_force(int /*vflag*/)
     model->radi = radius[i];
     if (beyond) model->touch = history_one[i][0];
     if (!model->check_contact()) {
-      if (use_history)
+      if (use_history) {
+        if (etally) sums[9] += lost_spring_energy(history_one[i]);
         for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+      }
       continue;
     }
     if (beyond) history_one[i][0] = 1;
@@ -638,7 +739,31 @@ void FixPlaten::post_force(int /*vflag*/)
     model->vi = v[i];
     model->omegai = atomomega[i];
     if (use_history) model->history = history_one[i];
+    double *xi = etally ? history_one[i] + xi_index : nullptr;
+    const double xi2old = etally ? lensq3(xi) : 0.0;
     model->calculate_forces();
+
+    if (etally) {
+      // stored: 2/5 kn delta^(5/2) + 1/2 kt |xi|^2.  Dissipated in the
+      // step: the power of the contact force on both bodies (the sphere and
+      // the platen, whose torque is about the pivot) minus the springs'
+      // change.  Written with the model's vtr, the power of fs is
+      // fs.(vtr + vn n + delta omega_platen x n): the force on the platen
+      // acts at the centre x_i, the wall point at x_i - d n, and the
+      // sphere's torque lever arm is r_i as its velocity's (WALL contact)
+      const double xi2 = lensq3(xi);
+      sums[8] += MembraneContact::elastic_energy(kn_e, kt_e, model->delta, xi);
+      if (update_step) {
+        const double *nx = model->nx;
+        double wl[3];
+        cross3(omega, nx, wl);
+        scale3(model->delta, wl);
+        scaleadd3(model->vnnr, nx, wl, wl);
+        sums[9] += MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr,
+                                                      model->fs, model->vtr, wl, kt_e,
+                                                      xi2 - xi2old, dt);
+      }
+    }
 
     const double *fi = model->forces;
     const double *ti = model->torquesi;
@@ -657,8 +782,13 @@ void FixPlaten::post_force(int /*vflag*/)
     sums[6] += 1.0;
   }
 
-  double all[8];
-  MPI_Allreduce(sums, all, 8, MPI_DOUBLE, MPI_SUM, world);
+  double all[10];
+  MPI_Allreduce(sums, all, 10, MPI_DOUBLE, MPI_SUM, world);
+  // the drive's work in this step: its force (the applied force in mode
+  // force; minus the contacts' z force in mode velocity, which keeps vz) by
+  // the trapezoid rule over the drift dz, as the velocity-Verlet kicks use
+  // the force before and after it (exact for a constant force)
+  const double fz_old = fplaten[2], fa_old = fapplied;
   copy3(all, fplaten);
   copy3(all + 3, tplaten);
   ncontact = all[6];
@@ -666,8 +796,16 @@ void FixPlaten::post_force(int /*vflag*/)
     error->warning(FLERR, "Fix platen {}: {} atoms have passed through the {}", id, all[7],
                    side ? "platen" : "cylinder");
   nlost = all[7];
+  eelastic = etally ? all[8] : 0.0;
+  edissip += all[9];
 
   fapplied = (mode == FORCE) ? eval_target() : 0.0;
+  if (!update->setupflag) {
+    if (mode == FORCE)
+      edrive += 0.5 * (fa_old + fapplied) * dzstep;
+    else if (mode == VELOCITY)
+      edrive -= 0.5 * (fz_old + fplaten[2]) * dzstep;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -719,18 +857,48 @@ void FixPlaten::seal_atoms(int setz)
 {
   double **x = atom->x;
   double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const double mvv2e = force->mvv2e;
   double dn[3];
   cross3(omega, normal, dn);
   const double nz = normal[2];
+  double work = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & sealbit)) continue;
     const double rx = x[i][0] - x0, ry = x[i][1] - y0;
     const double h = normal[0] * rx + normal[1] * ry;
-    if (setz) x[i][2] = zp - h / nz;
+    double *s = sealstate[i];
+    // the seal's work on the atom's z motion in a step: the change of
+    // 1/2 m vz^2 from the end of the last step (or the run's start) to the
+    // end of this one minus the work of the atom's z force over its dz by
+    // the trapezoid rule (fz of the last step, still in f in
+    // post_integrate, and of this step, in end_of_step), as velocity
+    // Verlet kicks with them
+    if (setz) {
+      s[2] = f[i][2];
+      x[i][2] = zp - h / nz;
+    }
     v[i][2] = vz - (dn[0] * rx + dn[1] * ry) / nz + h * dn[2] / (nz * nz);
+    if (!setz) {
+      work += 0.5 * mvv2e * rmass[i] * (v[i][2] * v[i][2] - s[1] * s[1]) -
+          0.5 * (s[2] + f[i][2]) * (x[i][2] - s[0]);
+      s[0] = x[i][2];
+      s[1] = v[i][2];
+    }
   }
+  eseal_local += work;
+}
+
+/* the seal's work since the fix was defined, on all ranks */
+
+double FixPlaten::seal_work()
+{
+  double all = 0.0;
+  MPI_Allreduce(&eseal_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return eseal_base + all;
 }
 
 /* ----------------------------------------------------------------------
@@ -784,7 +952,10 @@ void FixPlaten::reset_dt()
     -F.n, 9 stress = (8)/area, 10 number of contacts, 11-13 angular
     velocity (13 is always 0), 14-16 contact torque about the pivot (16 is
     taken by the constraint), 17-19 the platen's axis (unit normal pointing
-    up, +z when untilted)
+    up, +z when untilted), 20 kinetic energy of the platen body, 21 work of
+    the drive, 22 elastic energy in the contacts now, 23 energy dissipated
+    in the contacts, 24 work of the seal (21, 23, 24 since the fix was
+    defined)
 ------------------------------------------------------------------------- */
 
 double FixPlaten::compute_vector(int n)
@@ -823,14 +994,34 @@ double FixPlaten::compute_vector(int n)
       return uy;
     case 18:
       return uz;
+    case 19:
+      return platen_ke();
+    case 20:
+      return edrive;
+    case 21:
+      return eelastic;
+    case 22:
+      return edissip;
+    case 23:
+      return seal_work();
     default:
       return 0.0;
   }
 }
 
 /* ----------------------------------------------------------------------
+   scalar: the elastic energy in the platen's contacts (vector 22)
+------------------------------------------------------------------------- */
+
+double FixPlaten::compute_scalar()
+{
+  return eelastic;
+}
+
+/* ----------------------------------------------------------------------
    global state in the restart file: position, velocity, normal, angular
-   velocity; mode and tilt are written for a consistency warning only
+   velocity; mode and tilt are written for a consistency warning only;
+   then (format 2) the version and the cumulative energies 21, 23, 24
 ------------------------------------------------------------------------- */
 
 void FixPlaten::write_restart(FILE *fp)
@@ -850,6 +1041,10 @@ void FixPlaten::write_restart(FILE *fp)
   list[n++] = tiltflag;
   list[n++] = x0;
   list[n++] = y0;
+  list[n++] = RESTART_VERSION;
+  list[n++] = edrive;
+  list[n++] = edissip;
+  list[n++] = seal_work();    // on all ranks: a reduction
   if (comm->me == 0) {
     int size = n * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -862,7 +1057,15 @@ void FixPlaten::write_restart(FILE *fp)
 void FixPlaten::restart(char *buf)
 {
   auto *list = (double *) buf;
-  if ((int) list[0] != NRESTART) error->all(FLERR, "Fix platen: incompatible restart data");
+  // format 1 (12 values, no energies) or format 2 (version 2, 16 values)
+  const int nvalues = (int) list[0];
+  const bool v1 = (nvalues == NRESTART_V1);
+  if (!v1 && !(nvalues == NRESTART && (int) list[13] == RESTART_VERSION))
+    error->all(FLERR, "Fix platen: incompatible restart data");
+  edrive = v1 ? 0.0 : list[14];
+  edissip = v1 ? 0.0 : list[15];
+  eseal_base = v1 ? 0.0 : list[16];
+  eseal_local = 0.0;
   zp = list[1];
   vz = list[2];
   normal[0] = list[3];
@@ -889,6 +1092,7 @@ double FixPlaten::memory_usage()
 {
   double bytes = 0.0;
   if (use_history) bytes += (double) atom->nmax * size_history * sizeof(double);
+  bytes += (double) atom->nmax * 3 * sizeof(double);
   bytes += (double) maxcand * sizeof(int);
   return bytes;
 }
@@ -898,6 +1102,7 @@ double FixPlaten::memory_usage()
 void FixPlaten::grow_arrays(int nmax)
 {
   if (use_history) memory->grow(history_one, nmax, size_history, "platen:history_one");
+  memory->grow(sealstate, nmax, 3, "platen:sealstate");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -905,6 +1110,7 @@ void FixPlaten::grow_arrays(int nmax)
 void FixPlaten::copy_arrays(int i, int j, int /*delflag*/)
 {
   for (int m = 0; m < size_history; m++) history_one[j][m] = history_one[i][m];
+  for (int m = 0; m < 3; m++) sealstate[j][m] = sealstate[i][m];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -912,6 +1118,7 @@ void FixPlaten::copy_arrays(int i, int j, int /*delflag*/)
 void FixPlaten::set_arrays(int i)
 {
   for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
+  for (int m = 0; m < 3; m++) sealstate[i][m] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -919,7 +1126,8 @@ void FixPlaten::set_arrays(int i)
 int FixPlaten::pack_exchange(int i, double *buf)
 {
   for (int m = 0; m < size_history; m++) buf[m] = history_one[i][m];
-  return size_history;
+  for (int m = 0; m < 3; m++) buf[size_history + m] = sealstate[i][m];
+  return size_history + 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -927,7 +1135,8 @@ int FixPlaten::pack_exchange(int i, double *buf)
 int FixPlaten::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < size_history; m++) history_one[nlocal][m] = buf[m];
-  return size_history;
+  for (int m = 0; m < 3; m++) sealstate[nlocal][m] = buf[size_history + m];
+  return size_history + 3;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -46,6 +46,7 @@ class FixPlaten : public Fix {
   void final_integrate_respa(int, int) override;
   void reset_dt() override;
   int modify_param(int, char **) override;
+  double compute_scalar() override;
   double compute_vector(int) override;
 
   void write_restart(FILE *) override;
@@ -107,6 +108,21 @@ class FixPlaten : public Fix {
   // sealed end ring (keyword seal): atoms of this group kept on the plane
   int sealgroup, sealbit;
   void seal_atoms(int setz);
+
+  // energy bookkeeping (global vector 20-24, doc/fix_platen.rst): elastic
+  // energy of the contacts now, cumulative work of the drive, dissipation
+  // in the contacts and work of the seal since the fix was defined (the
+  // seal's as a rank-local sum, reduced when read); the contact energies
+  // only for the fazekas law (energy_tally), with its stiffnesses
+  double eelastic, edrive, edissip, eseal_base, eseal_local;
+  int energy_tally, energy_warned, xi_index;
+  double kn_e, kt_e;
+  double dzstep;          // the pivot's z change in this step's drift
+  double **sealstate;     // per atom: z, vz at the end of the last step, fz of it
+  double platen_ke() const;
+  void set_energy_model();
+  double lost_spring_energy(const double *h) const;
+  double seal_work();
   void parse_seal(const char *);
 
   int parse_mode(int, char **);

@@ -11,3 +11,7 @@ membrane_add_lmp_test(platen_example
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/platen
   PASS_REGEX "Loop time of [0-9.e+-]+ on 1 procs for 30000 steps with 400 atoms"
   FAIL_REGEX "ERROR|nan|Lost atoms" LABELS platen TIMEOUT 600)
+# energy bookkeeping of fix platen (vector 20-24): balances against the
+# spheres' kinetic energy and known forces, restart and rank count
+membrane_add_test(test_platen_energy SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_platen_energy.cpp
+  NP 1 2 LABELS platen)
