@@ -203,7 +203,7 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   use_history = restart_peratom = (size_history > 0) ? 1 : 0;
   maxexchange = size_history + 3;    // history and the seal's state
 
-  eelastic = edrive = edissip = eseal_base = eseal_local = 0.0;
+  edrive = edissip = eseal_base = eseal_local = 0.0;
   energy_tally = energy_warned = xi_index = 0;
   kn_e = kt_e = dzstep = 0.0;
 
@@ -468,7 +468,6 @@ void FixPlaten::set_energy_model()
     xi_index = tm->history_index;
   } else {
     kn_e = kt_e = 0.0;
-    eelastic = 0.0;
     if (!energy_warned && comm->me == 0)
       error->warning(FLERR,
                      "Fix platen {}: the contacts' energy (vector 22 and 23) is tallied only for "
@@ -644,8 +643,8 @@ void FixPlaten::post_force(int /*vflag*/)
   const int beyond = model->beyond_contact;
 
   // sums on this rank: force on platen (3), torque about pivot (3), counts
-  // (2), elastic energy now, energy dissipated in this step
-  double sums[10] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // (2), energy dissipated in this step
+  double sums[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const int etally = energy_tally;
   const int update_step = model->history_update;
 
@@ -694,7 +693,7 @@ void FixPlaten::post_force(int /*vflag*/)
       if (d <= 0.0) sums[7] += 1.0;
       if (use_history && (full_clear || d < 2.0 * ri)) {
         double *h = history_one[i];
-        if (etally) sums[9] += lost_spring_energy(h);    // the opened contact's spring
+        if (etally) sums[8] += lost_spring_energy(h);    // the opened contact's spring
         for (int m = 0; m < size_history; m++)
           if (h[m] != 0.0) h[m] = 0.0;
       }
@@ -722,7 +721,7 @@ void FixPlaten::post_force(int /*vflag*/)
     if (beyond) model->touch = history_one[i][0];
     if (!model->check_contact()) {
       if (use_history) {
-        if (etally) sums[9] += lost_spring_energy(history_one[i]);
+        if (etally) sums[8] += lost_spring_energy(history_one[i]);
         for (int m = 0; m < size_history; m++) history_one[i][m] = 0.0;
       }
       continue;
@@ -739,30 +738,26 @@ void FixPlaten::post_force(int /*vflag*/)
     model->vi = v[i];
     model->omegai = atomomega[i];
     if (use_history) model->history = history_one[i];
-    double *xi = etally ? history_one[i] + xi_index : nullptr;
-    const double xi2old = etally ? lensq3(xi) : 0.0;
+    const double *xi = etally ? history_one[i] + xi_index : nullptr;
+    const double xi2old = (etally && update_step) ? lensq3(xi) : 0.0;
     model->calculate_forces();
 
-    if (etally) {
-      // stored: 2/5 kn delta^(5/2) + 1/2 kt |xi|^2.  Dissipated in the
-      // step: the power of the contact force on both bodies (the sphere and
-      // the platen, whose torque is about the pivot) minus the springs'
-      // change.  Written with the model's vtr, the power of fs is
-      // fs.(vtr + vn n + delta omega_platen x n): the force on the platen
-      // acts at the centre x_i, the wall point at x_i - d n, and the
-      // sphere's torque lever arm is r_i as its velocity's (WALL contact)
-      const double xi2 = lensq3(xi);
-      sums[8] += MembraneContact::elastic_energy(kn_e, kt_e, model->delta, xi);
-      if (update_step) {
-        const double *nx = model->nx;
-        double wl[3];
-        cross3(omega, nx, wl);
-        scale3(model->delta, wl);
-        scaleadd3(model->vnnr, nx, wl, wl);
-        sums[9] += MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr,
-                                                      model->fs, model->vtr, wl, kt_e,
-                                                      xi2 - xi2old, dt);
-      }
+    if (etally && update_step) {
+      // dissipated in the step: the power of the contact force on both
+      // bodies (the sphere and the platen, whose torque is about the pivot)
+      // minus the springs' change.  Written with the model's vtr, the power
+      // of fs is fs.(vtr + vn n + delta omega_platen x n): the force on the
+      // platen acts at the centre x_i, the wall point at x_i - d n, and the
+      // sphere's torque lever arm is r_i as its velocity's (WALL contact).
+      // The stored energy is computed when it is read (elastic_energy())
+      const double *nx = model->nx;
+      double wl[3];
+      cross3(omega, nx, wl);
+      scale3(model->delta, wl);
+      scaleadd3(model->vnnr, nx, wl, wl);
+      sums[8] += MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr,
+                                                    model->fs, model->vtr, wl, kt_e,
+                                                    lensq3(xi) - xi2old, dt);
     }
 
     const double *fi = model->forces;
@@ -782,8 +777,8 @@ void FixPlaten::post_force(int /*vflag*/)
     sums[6] += 1.0;
   }
 
-  double all[10];
-  MPI_Allreduce(sums, all, 10, MPI_DOUBLE, MPI_SUM, world);
+  double all[9];
+  MPI_Allreduce(sums, all, 9, MPI_DOUBLE, MPI_SUM, world);
   // the drive's work in this step: its force (the applied force in mode
   // force; minus the contacts' z force in mode velocity, which keeps vz) by
   // the trapezoid rule over the drift dz, as the velocity-Verlet kicks use
@@ -796,8 +791,7 @@ void FixPlaten::post_force(int /*vflag*/)
     error->warning(FLERR, "Fix platen {}: {} atoms have passed through the {}", id, all[7],
                    side ? "platen" : "cylinder");
   nlost = all[7];
-  eelastic = etally ? all[8] : 0.0;
-  edissip += all[9];
+  edissip += all[8];
 
   fapplied = (mode == FORCE) ? eval_target() : 0.0;
   if (!update->setupflag) {
@@ -890,6 +884,39 @@ void FixPlaten::seal_atoms(int setz)
     }
   }
   eseal_local += work;
+}
+
+/* ----------------------------------------------------------------------
+   elastic energy in the contacts, 2/5 kn delta^(5/2) + 1/2 kt |xi|^2, as
+   of the last force evaluation (positions, plane and histories are those
+   of post_force() until the next step's initial_integrate()); on all
+   ranks.  Computed when read, so that a run that does not read it does
+   not pay for it
+------------------------------------------------------------------------- */
+
+double FixPlaten::elastic_energy()
+{
+  if (!energy_tally) return 0.0;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double pivot[3] = {x0, y0, zp};
+  const int cyl = (side == 0);
+  const int *idx = (cand_valid && !scan_all) ? cand : nullptr;
+  const int n = idx ? ncand : nlocal;
+  double e = 0.0;
+  for (int k = 0; k < n; k++) {
+    const int i = idx ? idx[k] : k;
+    if (!(mask[i] & groupbit)) continue;
+    double rx, ry, rho = 0.0;
+    const double d = wall_distance(x[i], pivot, normal, cyl, rx, ry, rho);
+    if (d <= 0.0 || d >= radius[i] || (cyl && !(rho > 0.0))) continue;
+    e += MembraneContact::elastic_energy(kn_e, kt_e, radius[i] - d, history_one[i] + xi_index);
+  }
+  double all = 0.0;
+  MPI_Allreduce(&e, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 /* the seal's work since the fix was defined, on all ranks */
@@ -999,7 +1026,7 @@ double FixPlaten::compute_vector(int n)
     case 20:
       return edrive;
     case 21:
-      return eelastic;
+      return elastic_energy();
     case 22:
       return edissip;
     case 23:
@@ -1015,7 +1042,7 @@ double FixPlaten::compute_vector(int n)
 
 double FixPlaten::compute_scalar()
 {
-  return eelastic;
+  return elastic_energy();
 }
 
 /* ----------------------------------------------------------------------

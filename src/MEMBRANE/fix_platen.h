@@ -109,12 +109,12 @@ class FixPlaten : public Fix {
   int sealgroup, sealbit;
   void seal_atoms(int setz);
 
-  // energy bookkeeping (global vector 20-24, doc/fix_platen.rst): elastic
-  // energy of the contacts now, cumulative work of the drive, dissipation
-  // in the contacts and work of the seal since the fix was defined (the
-  // seal's as a rank-local sum, reduced when read); the contact energies
+  // energy bookkeeping (global vector 20-24, doc/fix_platen.rst):
+  // cumulative work of the drive, dissipation in the contacts and work of
+  // the seal since the fix was defined (the seal's as a rank-local sum,
+  // reduced when read), the elastic energy computed when read; the contact energies
   // only for the fazekas law (energy_tally), with its stiffnesses
-  double eelastic, edrive, edissip, eseal_base, eseal_local;
+  double edrive, edissip, eseal_base, eseal_local;
   int energy_tally, energy_warned, xi_index;
   double kn_e, kt_e;
   double dzstep;          // the pivot's z change in this step's drift
@@ -122,6 +122,7 @@ class FixPlaten : public Fix {
   double platen_ke() const;
   void set_energy_model();
   double lost_spring_energy(const double *h) const;
+  double elastic_energy();
   double seal_work();
   void parse_seal(const char *);
 

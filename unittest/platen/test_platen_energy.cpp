@@ -360,12 +360,15 @@ std::string energy_scene()
   std::string s = scene(0.01, "processors * 1 1\n");
   s += sphere(-3e-3, 0, 0) + sphere(0, 0, 0) + sphere(3e-3, 0.5e-3, 0);
   s += "group grains id <= 3\n";
+  // one ring atom 2e-5 left of the ranks' boundary x = 0, flying across it:
+  // it changes rank at a reneighboring, between the seal's two halves of a
+  // step (its state travels with it)
   for (int k = 0; k < 4; k++) {
-    const double a = 0.5 * PI * k + 0.3;
+    const double a = 0.5 * PI * k + 0.0044;
     s += sphere(4.5e-3 * cos(a), 4.5e-3 * sin(a), R, R);
   }
   s += "group ring id > 3\n";
-  s += "velocity grains set 0.01 -0.005 0\nvelocity ring set 0.002 0.001 0\n";
+  s += "velocity grains set 0.01 -0.005 0\nvelocity ring set 0.5 0.001 0\n";
   s += "fix 1 all nve/sphere\ntimestep 1e-7\nneighbor 2e-4 bin\n";
   return s;
 }
