@@ -484,6 +484,7 @@ double FixPlaten::lost_spring_energy(const double *h) const
 {
   if (!energy_tally) return 0.0;
   const double *xi = h + xi_index;
+  if (xi[0] == 0.0 && xi[1] == 0.0 && xi[2] == 0.0) return 0.0;    // the usual case
   return 0.5 * kt_e * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
 }
 
@@ -647,6 +648,7 @@ void FixPlaten::post_force(int /*vflag*/)
   double sums[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const int etally = energy_tally;
   const int update_step = model->history_update;
+  const int spinning = (omega[0] != 0.0 || omega[1] != 0.0);
 
   const double pivot[3] = {x0, y0, zp};
   double vwall[3], rc[3], rel[3], tmp[3];
@@ -752,9 +754,12 @@ void FixPlaten::post_force(int /*vflag*/)
       // The stored energy is computed when it is read (elastic_energy())
       const double *nx = model->nx;
       double wl[3];
-      cross3(omega, nx, wl);
-      scale3(model->delta, wl);
-      scaleadd3(model->vnnr, nx, wl, wl);
+      scale3(model->vnnr, nx, wl);
+      if (spinning) {
+        double wxn[3];
+        cross3(omega, nx, wxn);
+        scaleadd3(model->delta, wxn, wl, wl);
+      }
       sums[8] += MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr,
                                                     model->fs, model->vtr, wl, kt_e,
                                                     lensq3(xi) - xi2old, dt);
