@@ -7,7 +7,8 @@
 # Start it again after a kill or a reboot with the same command: it goes on
 # where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19),
 # AFTER_PID (wait until that process has ended before starting: to chain
-# onto a preparation already running).
+# onto a preparation already running), LMP_VARS (more -var options for
+# in.run, e.g. "-var energy yes").
 # Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
 # in.run, the files they include (in.seal, in.guard, scale.<scale>) and the
 # parameter file, frozen at the launch (LAMMPS rereads its input file at every
@@ -36,6 +37,7 @@ frozen=$out/frozen/$launch
 mkdir -p "$frozen"
 cp in.prepare in.run in.seal "scale.$scale" ../../potentials/fazekas2005.params "$frozen/"
 [ -f in.guard ] && cp in.guard "$frozen/"
+[ -f in.energy ] && cp in.energy "$frozen/"
 say() { echo "$(date '+%F %T') $*" >> "$out/background.log"; }
 say "launch $launch: pid $$, lmp $lmp, NP $NP, nice $NICE, runs $runs to $strain"
 if [ ! -f "$out/prep.restart" ]; then
@@ -49,7 +51,7 @@ fi
 for r in $runs; do
   say "run $r: log.run_$r.$launch"
   (cd "$frozen" && nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var out "$out" \
-      -var pdir "$frozen" -var run "$r" -var strain_max "$strain" \
+      -var pdir "$frozen" -var run "$r" -var strain_max "$strain" $LMP_VARS \
       -in in.run -log "$out/log.run_$r.$launch" > "$out/screen.run_$r.$launch" 2>&1) \
       || { say "run $r FAILED (rc $?)"; exit 1; }
   grep '^PROGRESS' "$out/log.run_$r.$launch" | tail -1 >> "$out/background.log" || true
