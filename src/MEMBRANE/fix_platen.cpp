@@ -30,7 +30,8 @@
 #include "error.h"
 #include "force.h"
 #include "gran_sub_mod.h"
-#include "gran_sub_mod_fazekas.h"
+#include "gran_sub_mod_normal.h"
+#include "gran_sub_mod_tangential.h"
 #include "granular_model.h"
 #include "group.h"
 #include "input.h"
@@ -458,13 +459,17 @@ void FixPlaten::init()
 
 void FixPlaten::set_energy_model()
 {
-  auto *nm = dynamic_cast<GranSubModNormalFazekas *>(model->normal_model);
-  auto *tm = dynamic_cast<GranSubModTangentialFazekas *>(model->tangential_model);
-  energy_tally = nm && tm && model->sub_models[ROLLING]->name == "none" &&
-      model->sub_models[TWISTING]->name == "none" && !model->beyond_contact;
+  // by name, not dynamic_cast: membraneplugin.so has no sub-model classes
+  // (their type information lives in a LAMMPS built with MEMBRANE)
+  auto *nm = model->normal_model;
+  auto *tm = model->tangential_model;
+  energy_tally = nm->name == "fazekas" &&
+      (tm->name == "fazekas" || tm->name == "fazekas/literal") &&
+      model->sub_models[ROLLING]->name == "none" && model->sub_models[TWISTING]->name == "none" &&
+      !model->beyond_contact;
   if (energy_tally) {
-    kn_e = nm->get_k();
-    kt_e = tm->get_k();
+    kn_e = nm->coeffs[0];    // kn gn
+    kt_e = tm->coeffs[0];    // kt gt mu
     xi_index = tm->history_index;
   } else {
     kn_e = kt_e = 0.0;

@@ -125,7 +125,9 @@ namespace MembraneContact {
      is the difference between the torques' power and fs.vt that comes from
      their lever arms r - delta/2 (LAMMPS's GranularModel) against the
      velocity's lever arms r: (delta/2) (omega_i + omega_j) x n for two
-     spheres, (delta/2) omega_i x n for a wall. */
+     spheres.  (LAMMPS's wall contact uses r for both; for a moving wall
+     body fix platen passes vn n + delta Omega_wall x n, from the reaction
+     on the body acting at the sphere's centre.) */
 
   static inline double dissipated_energy(double fe, double fn, double vn, const double *fs,
                                          const double *vt, const double *wl, double kt,

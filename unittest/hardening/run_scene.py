@@ -256,9 +256,80 @@ def do_ranks(a, work, check):
               f"envelope (sigma {gaps['sigma']:.3g} vs {env['sigma'][0]:.3g} Pa of {env['sigma'][1]:.4g})")
 
 
+# ---- energy (issue 7, items 5 and 6): tools/energy_balance.py ----
+
+def energy_tools(a):
+    sys.path.insert(0, os.path.join(a.source, "tools"))
+    import energy_balance
+    return energy_balance
+
+
+def do_conservation(a, work, check):
+    """closed scene, no dashpots, no friction, platens at rest: kinetic + elastic
+    + p V is conserved to second order in dt"""
+    eb = energy_tools(a)
+    closed = dict(energy=1, gn=0, gt=0, gs=0, mu=0, u0=0, tilt="frozen")
+    steps = a.n1 + a.n2
+    print(f"conservation: closed scene (gn = gt = gs = mu = 0, platens at rest, sealed rings, "
+          f"p = 500 Pa), {steps} steps of 1 us and {2 * steps} of 0.5 us")
+    err, kemax = {}, None
+    for dt, n in ((1e-6, steps), (0.5e-6, 2 * steps)):
+        out = f"closed{dt:g}"
+        lmp_run(a, work, out, a.np, dt=dt, n1=n, n2=0, **closed)
+        e, _ = eb.load(os.path.join(work, out + ".energy"))
+        total = eb.stored(e) + e["pV"]
+        ekin0 = e["ke"][0]
+        kemax = (e["ke"] + e["erot"]).max()    # the energy the scene moves around
+        err[dt] = np.abs(total - total[0]).max()
+        tallies = max(np.abs(e[k]).max() for k in ("dpair", "pbond", "bot_d", "top_d", "bot_w",
+                                                    "top_w", "bot_seal", "top_seal"))
+        print(f"  dt {dt:g}: E0 {total[0]:.6e} J (kinetic {ekin0:.4e}, up to {kemax:.4e}), max "
+              f"|E - E0| {err[dt]:.3e} J = {err[dt] / kemax:.3e} of the largest kinetic energy; "
+              f"pV varies by {np.ptp(e['pV']):.3e} J, springs by {np.ptp(e['ebond']):.3e} J; contact energy max "
+              f"{(e['epair'] + e['bot_el'] + e['top_el']).max():.3e} J, platen contacts max "
+              f"{(e['bot_el'] + e['top_el']).max():.3e} J; dissipation/work tallies max {tallies:.1e}")
+        check(tallies == 0.0, f"conservation dt {dt:g}: nothing dissipated, no work by the platens")
+    r = err[1e-6] / err[0.5e-6]
+    check(err[1e-6] < 1e-3 * kemax, f"conservation: max |E - E0| {err[1e-6] / kemax:.2e} of the "
+          f"largest kinetic energy at dt 1 us (< 1e-3)")
+    check(2.8 < r < 5.5, f"conservation: second order, the error falls {r:.2f}x when dt halves "
+          f"(2.8 .. 5.5)")
+
+
+def do_balance(a, work, check):
+    """the scene as it is (dashpots, friction, the upper platen driven at 2 u0 with
+    free tilt, sealed rings, p = 500 Pa): stored + dissipated energy = work of the
+    pressure, the platens' drives and the seals.  Over the same time (n1 + n2
+    steps of 1 us) at the time steps --dts (default 0.5 and 0.25 us): the
+    tallies are accurate once a grain's contact with a membrane node is
+    resolved in time; at 1 us the pair's dissipation tally is not (see
+    doc/hardening.rst), so 1 us is measured and printed, not checked."""
+    eb = energy_tools(a)
+    dts = [float(x) for x in a.dts.split(",")]
+    T = (a.n1 + a.n2) * 1e-6
+    print(f"balance: the whole scene over {T * 1e3:g} ms at dt {dts} (and 1 us, printed only)")
+    rel = {}
+    for dt in [1e-6] + dts:
+        out = f"bal{dt:g}"
+        lmp_run(a, work, out, a.np, dt=dt, n1=int(round(T / dt)), n2=0, energy=1)
+        e, every = eb.load(os.path.join(work, out + ".energy"))
+        b = eb.balance(e, dt, every)
+        rel[dt] = b["rel"]
+        print(f"  dt {dt:g}: " + eb.summary(b))
+        if dt == 1e-6:
+            continue
+        D = b["dissipated"]
+        check(all(D[k][-1] > 0 for k in D), f"balance dt {dt:g}: each dissipation tally > 0 "
+              f"(pair, membrane, platens)")
+        check(rel[dt] < a.tol, f"balance dt {dt:g}: residual {rel[dt]:.2e} of the energy turned "
+              f"over (< {a.tol:g})")
+    check(rel[dts[-1]] < rel[dts[0]], f"balance: the residual falls with dt ({rel[dts[0]]:.2e} at "
+          f"{dts[0]:g} s, {rel[dts[-1]]:.2e} at {dts[-1]:g} s)")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["restart", "data", "ranks"])
+    ap.add_argument("what", choices=["restart", "data", "ranks", "conservation", "balance"])
     ap.add_argument("--lmp", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--mpiexec", default="mpiexec")
@@ -270,13 +341,16 @@ def main():
     ap.add_argument("--n1", type=int, default=1500)
     ap.add_argument("--n2", type=int, default=1500)
     ap.add_argument("--timeout", type=float, default=900)
+    ap.add_argument("--dts", default="5e-7,2.5e-7", help="balance: time steps (s)")
+    ap.add_argument("--tol", type=float, default=0.01, help="balance: largest residual")
     ap.add_argument("--keep", action="store_true")
     a = ap.parse_args()
     a.lmp, a.source = os.path.abspath(a.lmp), os.path.abspath(a.source)
     work = tempfile.mkdtemp(prefix=f"membrane-scene-{a.what}-")
     check = Checks()
     t0 = time.time()
-    {"restart": do_restart, "data": do_data, "ranks": do_ranks}[a.what](a, work, check)
+    {"restart": do_restart, "data": do_data, "ranks": do_ranks, "conservation": do_conservation,
+     "balance": do_balance}[a.what](a, work, check)
     print(f"run_scene {a.what}: {check.n - check.failed} of {check.n} checks passed in "
           f"{time.time() - t0:.1f} s")
     if a.keep or check.failed:

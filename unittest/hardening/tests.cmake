@@ -49,3 +49,13 @@ else()
   message(WARNING "MEMBRANE: valgrind not found, hardening_valgrind is not registered "
     "(apt-get install valgrind)")
 endif()
+
+# energy (issue 7, items 5 and 6), with tools/energy_balance.py on the file of
+# examples/triaxial/in.energy: the closed scene (no dashpots, no friction,
+# platens at rest) conserves kinetic + elastic + pV energy to second order in
+# dt; the whole scene's balance (stored + dissipated = work of pressure,
+# drives and seals) closes within 1 % at 0.5 and 0.25 us and improves with dt
+add_test(NAME hardening_energy_conservation COMMAND ${_scene} conservation --np 1 --n1 1000 --n2 0)
+add_test(NAME hardening_energy_balance COMMAND ${_scene} balance --np 1 --n1 1000 --n2 0)
+set_tests_properties(hardening_energy_conservation hardening_energy_balance PROPERTIES
+  ENVIRONMENT "${MEMBRANE_TEST_ENV}" TIMEOUT 600 LABELS "hardening;energy;np1")
