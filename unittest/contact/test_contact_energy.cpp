@@ -44,6 +44,18 @@ struct Collision {
   std::string newton = "on";
 };
 
+// oblique, with spin, normal and tangential dashpots and a sliding contact
+Collision damped_oblique()
+{
+  Collision c;
+  c.gn = 1.0;
+  c.gt = 1.0;
+  c.mu = 0.5;
+  c.b = 0.45e-3;
+  c.spin = 300.0;
+  return c;
+}
+
 // two equal spheres approaching along x, touching at x = 0; the energies of
 // every step of the collision
 struct Energies {
@@ -133,12 +145,7 @@ TEST(ContactEnergy, ElasticCollisionConservesEnergySecondOrder)
 TEST(ContactEnergy, DampedFrictionalCollisionBalance)
 {
   // oblique, with spin, normal and tangential dashpots and a sliding contact
-  Collision c;
-  c.gn = 1.0;
-  c.gt = 1.0;
-  c.mu = 0.5;
-  c.b = 0.45e-3;
-  c.spin = 300.0;
+  Collision c = damped_oblique();
   c.dt = 1e-6;
   const Energies e1 = collide(c);
   c.dt = 0.5e-6;
@@ -163,12 +170,7 @@ TEST(ContactEnergy, DampedFrictionalCollisionBalance)
 
 TEST(ContactEnergy, SameOnAnyRanksAndNewton)
 {
-  Collision c;
-  c.gn = 1.0;
-  c.gt = 1.0;
-  c.mu = 0.5;
-  c.b = 0.45e-3;
-  c.spin = 300.0;
+  Collision c = damped_oblique();
   c.newton = "on";
   const Energies on = collide(c);
   c.newton = "off";
@@ -199,12 +201,7 @@ TEST(ContactEnergy, SameOnAnyRanksAndNewton)
 
 TEST(ContactEnergy, DissipationGoesOnThroughRestart)
 {
-  Collision c;
-  c.gn = 1.0;
-  c.gt = 1.0;
-  c.mu = 0.5;
-  c.b = 0.45e-3;
-  c.spin = 300.0;
+  Collision c = damped_oblique();
   const std::string file = "contact_energy_" + std::to_string(membrane_testing::rank()) + ".restart";
   double split = 0.0, mid = 0.0;
   {

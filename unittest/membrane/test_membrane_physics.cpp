@@ -381,15 +381,10 @@ TEST(FixMembranePressure, CapsClipTheCylinder)
 // integrates F.d exactly.
 // ------------------------------------------------------------------------
 
-TEST(FixMembranePressure, WorkEqualsPressureTimesVolumeChange)
+// a smooth deformation of the cylinder's free nodes (the end rings, the
+// first and last c.N nodes, stay): radial, tangential and axial parts
+static std::vector<double> work_deformation(const std::vector<double> &x0, const Cyl &c, int n)
 {
-  const std::string data = path("work.data");
-  Cyl c = make_cyl(data, 2e-3, 3e-3);
-  Lmp l(MPI_COMM_SELF);
-  l.cmd(scene("-4e-3 4e-3 -4e-3 4e-3 -2e-3 6e-3", data, "500.0", "zero 0"));
-  l.cmd("fix_modify press energy yes\nthermo_style custom step pe f_press[5]\nrun 0");
-  const int n = (int) l.lmp->atom->natoms;
-  auto x0 = l.gather("x", 3);
   const double H = (c.L - 1) * c.h, eps = 0.08 * c.R;
   std::vector<double> d(3 * n, 0.0);
   for (int i = c.N; i < n - c.N; ++i) {
@@ -400,6 +395,19 @@ TEST(FixMembranePressure, WorkEqualsPressureTimesVolumeChange)
     d[3 * i + 1] = rad * sin(th) + tan * cos(th);
     d[3 * i + 2] = 0.3 * eps * sin(2 * th) * sin(M_PI * Z / H);
   }
+  return d;
+}
+
+TEST(FixMembranePressure, WorkEqualsPressureTimesVolumeChange)
+{
+  const std::string data = path("work.data");
+  Cyl c = make_cyl(data, 2e-3, 3e-3);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene("-4e-3 4e-3 -4e-3 4e-3 -2e-3 6e-3", data, "500.0", "zero 0"));
+  l.cmd("fix_modify press energy yes\nthermo_style custom step pe f_press[5]\nrun 0");
+  const int n = (int) l.lmp->atom->natoms;
+  auto x0 = l.gather("x", 3);
+  const std::vector<double> d = work_deformation(x0, c, n);
   double pw[3], vol[3], pe[3];
   for (int s = 0; s < 3; ++s) {
     std::vector<double> x(x0);
@@ -435,15 +443,9 @@ static double tallied_work_error(int nsteps, double &work, double &expect)
   l.cmd("thermo_style custom step f_press[5] f_press[6]\nrun 0");
   const int n = (int) l.lmp->atom->natoms;
   auto x0 = l.gather("x", 3);
-  const double H = (c.L - 1) * c.h, eps = 0.08 * c.R, T = nsteps * 1e-6;
-  std::vector<double> v(3 * n, 0.0);
-  for (int i = c.N; i < n - c.N; ++i) {
-    const double X = x0[3 * i], Y = x0[3 * i + 1], Z = x0[3 * i + 2], th = atan2(Y, X);
-    const double rad = eps * (1 + 0.3 * cos(3 * th)) * sin(M_PI * Z / H);
-    v[3 * i] = rad * cos(th) / T;
-    v[3 * i + 1] = rad * sin(th) / T;
-    v[3 * i + 2] = 0.3 * eps * sin(2 * th) * sin(M_PI * Z / H) / T;
-  }
+  const double T = nsteps * 1e-6;
+  std::vector<double> v = work_deformation(x0, c, n);
+  for (auto &vk : v) vk /= T;
   lammps_scatter_atoms(l.lmp, "v", 1, 3, v.data());
   const double v0 = l.var("f_press[5]");
   EXPECT_EQ(l.var("f_press[6]"), 0.0) << "no work at the setup of a run";
