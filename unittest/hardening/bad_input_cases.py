@@ -146,6 +146,10 @@ add("pair", "pair_coeff_type_zero", SPHERE + "pair_style gran/fazekas/history\n"
     "pair_coeff 0 1 1e6 1 1e4 1 0.5\n", r"Invalid range string: 0", r"pair_coeff", ["np2"])
 add("pair", "pair_style_tdamp_extra", SPHERE + "pair_style gran/fazekas/history tdamp literal 5\n",
     r"gran/fazekas/history: unknown keyword 5", P)
+add("pair", "pair_style_dissipation_missing", SPHERE + "pair_style gran/fazekas/history dissipation\n",
+    r"Illegal pair_style gran/fazekas/history dissipation command: missing argument", P)
+add("pair", "pair_style_dissipation_not_boolean", SPHERE +
+    "pair_style gran/fazekas/history dissipation maybe\n", r"Expected boolean parameter", P)
 add("pair", "pair_no_ghost_velocity_hybrid", mem(head=MEM_HEAD.replace("comm_modify vel yes",
     "comm_modify vel no cutoff 2e-3"), tail=MEM_TAIL.replace("pair_style zero 1e-3\npair_coeff * *",
     "pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5")),
@@ -201,6 +205,10 @@ add("pressure", "pressure_missing_value", mem(fix="fix press all membrane/pressu
     r"Illegal fix membrane/pressure command: missing argument", F)
 add("pressure", "pressure_nonnumeric", mem(fix="fix press all membrane/pressure 5e2Pa\n", end=""),
     r"floating point parameter instead of '5e2Pa'", F)
+add("pressure", "pressure_work_missing", mem(fix="fix press all membrane/pressure 500 work\n",
+    end=""), r"Illegal fix membrane/pressure work command: missing argument", F)
+add("pressure", "pressure_work_not_boolean", mem(fix="fix press all membrane/pressure 500 work 2\n",
+    end=""), r"Expected boolean parameter", F)
 add("pressure", "pressure_caps_missing_zhi", mem(fix="fix press all membrane/pressure 500 caps 0\n",
     end=""), r"Illegal fix membrane/pressure caps command: missing argument", F)
 add("pressure", "pressure_variable_atom_style", "variable p atom 500.0*z\n" +
