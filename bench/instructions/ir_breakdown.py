@@ -20,6 +20,10 @@ Cases (each a separate valgrind run, a few minutes in all):
            bash examples/triaxial/run.sh demo): Ir share of each style
   platen_paper  the platen case on bench/membrane's paper-size sample (23,901
            grains), 100 steps per phase
+  membrane_relaxed  the prepared paper-scale sample (out-paper/prep.restart),
+           50 + 200 steps of run (c): with the membrane (B) against its nodes
+           deleted and the hard cylinder (A): the membrane's cost on a
+           relaxed state (bench/membrane/in.membrane_relaxed)
   membrane bench/membrane at the paper's scale, 100 + 200 steps:
            Ir of the integration with the membrane (B) against the grains in
            the hard cylinder (A), the cylinder both ways
@@ -50,12 +54,17 @@ def annotate(out, inclusive):
     return total, fns
 
 
-def callgrind(cmd, cwd, inclusive=False):
-    """total Ir and Ir per function (exclusive, or inclusive of callees)"""
+def callgrind(cmd, cwd, inclusive=False, both=False):
+    """total Ir and Ir per function (exclusive, or inclusive of callees; both:
+    total, exclusive, inclusive)"""
     out = tempfile.mktemp(prefix="cg.", dir=BUILD)
     subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + cmd,
                    cwd=cwd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     total, fns = annotate(out, False)
+    if both:
+        incl = annotate(out, True)[1]
+        os.remove(out)
+        return total, fns, incl
     if inclusive:
         fns = annotate(out, True)[1]
     os.remove(out)
@@ -102,7 +111,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--lmp", default=os.environ.get("LMP", os.path.join(ROOT, "build", "lmp")))
     ap.add_argument("--cases", default="contact,platen,scene",
-                    help="comma list of contact, platen, platen_paper, scene, membrane (the paper-scale "
+                    help="comma list of contact, platen, platen_paper, scene, membrane, membrane_relaxed (the paper-scale "
                          "membrane case takes about 30 min under valgrind)")
     a = ap.parse_args()
     cases = a.cases.split(",")
@@ -177,6 +186,50 @@ def main():
         print("membrane (paper scale): B on top of A = %+.1f %% (cylinder fix wall/gran), %+.1f %% "
               "(cylinder fix platen zcylinder)" % (res["membrane_paper_scale"]["B_on_top_of_A_wall_percent"],
                                                  res["membrane_paper_scale"]["B_on_top_of_A_platen_cylinder_percent"]))
+
+    # --- the membrane's cost on a prepared (relaxed) sample of the paper's
+    # scale (examples/triaxial/out-paper/prep.restart, written by in.prepare):
+    # Ir of the integration (Verlet::run, nwarm + nsteps) of B (as in.run:
+    # membrane, pressure, sealed rings) against A (the nodes deleted, the
+    # grains in the hard cylinder fix platen zcylinder), same state, same run
+    prep = os.path.join(ROOT, "examples", "triaxial", "out-paper")
+    if "membrane_relaxed" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
+        tmp = tempfile.mkdtemp(prefix="ir.relaxed.", dir=BUILD)
+        for f in ("prep.restart", "prep.vars"):
+            shutil.copy(os.path.join(prep, f), tmp)
+        m, builds, parts = {}, {}, {}
+        for variant in ("A", "B"):
+            log = os.path.join(tmp, "log." + variant)
+            _, fns, incl = callgrind([lmp, "-var", "prep", tmp, "-var", "scale", "paper", "-var",
+                                      "variant", variant, "-var", "nwarm", "50", "-var", "nsteps", "200",
+                                      "-in", os.path.join(ROOT, "bench", "membrane",
+                                                          "in.membrane_relaxed"),
+                                      "-log", log, "-screen", "none"],
+                                     os.path.join(ROOT, "examples", "triaxial"), both=True)
+            m[variant] = pick(incl, "Verlet::run")
+            builds[variant] = int(log_value(log, r"Neighbor list builds = (\d+)"))
+            parts[variant] = {"pair": pick(fns, "PairGranFazekasHistory::"),
+                              "bond membrane": pick(fns, "BondMembrane::"),
+                              "fix membrane/pressure": pick(fns, "FixMembranePressure::"),
+                              "fix platen (all)": pick(fns, "FixPlaten::"),
+                              "fix nve (nodes)": pick(fns, "FixNVE::"),
+                              "fix nve/sphere": pick(fns, "FixNVESphere::"),
+                              "neighbor": pick(fns, "NPair", "Neighbor::"),
+                              "comm": pick(fns, "CommBrick::", "AtomVec"),
+                              "memset (force clear, ...)": pick(fns, "memset")}
+        shutil.rmtree(tmp)
+        res["membrane_relaxed_paper_scale"] = {
+            "state": "examples/triaxial/out-paper/prep.restart (27,000 grains, 14,904 nodes)",
+            "steps": "50 + 200, run (c) set-up", "run_Ir": m,
+            "neighbor_builds_last_200_steps": builds,
+            "B_on_top_of_A_percent": round(100 * (m["B"] / m["A"] - 1), 1),
+            # what B adds (exclusive Ir of each part, setup included), in % of A's integration
+            "extra_percent_of_A": {k: round(100 * (parts["B"][k] - parts["A"][k]) / m["A"], 1)
+                                   for k in parts["B"]}}
+        print("membrane (relaxed paper-scale sample): B on top of A = %+.1f %%, neighbour builds "
+              "in 200 steps A %d, B %d; what B adds (%% of A): %s" % (
+                  res["membrane_relaxed_paper_scale"]["B_on_top_of_A_percent"], builds["A"], builds["B"],
+                  res["membrane_relaxed_paper_scale"]["extra_percent_of_A"]))
 
     # --- the triaxial scene (demo scale)
     prep = os.path.join(ROOT, "examples", "triaxial", "out-demo")
