@@ -131,6 +131,7 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   area = 0.0;
   x0 = y0 = 0.0;
   scan_all = 0;
+  dissip_flag = 0;
   sealgroup = -1;
   sealbit = 0;
   double radius = 0.0;
@@ -166,6 +167,10 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "seal") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen seal", error);
       parse_seal(arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "dissipation") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen dissipation", error);
+      dissip_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "scan") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix platen scan", error);
@@ -322,6 +327,11 @@ int FixPlaten::parse_mode(int narg, char **arg)
 
 int FixPlaten::modify_param(int narg, char **arg)
 {
+  if (strcmp(arg[0], "dissipation") == 0) {
+    if (narg < 2) utils::missing_cmd_args(FLERR, "fix_modify platen dissipation", error);
+    dissip_flag = utils::logical(FLERR, arg[1], false, lmp);
+    return 2;
+  }
   // a new contact law, e.g. friction on after the preparation: the per-atom
   // history is kept if it has the same layout, else cleared
   if (strcmp(arg[0], "granular") == 0) {
@@ -338,7 +348,7 @@ int FixPlaten::modify_param(int narg, char **arg)
     bool same = (size_new == size_history) && (gm->beyond_contact == model->beyond_contact);
     for (int i = 0; same && i < NSUBMODELS; i++)
       same = (gm->sub_models[i]->name == model->sub_models[i]->name);
-    if (!same && energy_tally) {
+    if (!same && energy_tally && dissip_flag) {
       // the tangential springs of the old law are dropped with its history
       double lost = 0.0, all = 0.0;
       for (int i = 0; i < atom->nlocal; i++) lost += lost_spring_energy(history_one[i]);
@@ -651,7 +661,7 @@ void FixPlaten::post_force(int /*vflag*/)
   // sums on this rank: force on platen (3), torque about pivot (3), counts
   // (2), energy dissipated in this step
   double sums[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const int etally = energy_tally;
+  const int etally = energy_tally && dissip_flag;
   const int update_step = model->history_update;
   const int spinning = (omega[0] != 0.0 || omega[1] != 0.0);
 

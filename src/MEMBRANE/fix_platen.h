@@ -116,6 +116,7 @@ class FixPlaten : public Fix {
   // only for the fazekas law (energy_tally), with its stiffnesses
   double edrive, edissip, eseal_base, eseal_local;
   int energy_tally, energy_warned, xi_index;
+  int dissip_flag;    // 1: tally the contacts' dissipation (keyword dissipation yes)
   double kn_e, kt_e;
   double dzstep;          // the pivot's z change in this step's drift
   double **sealstate;     // per atom: z, vz at the end of the last step, fz of it

@@ -259,6 +259,9 @@ add("pressure", "facet_atoms_beyond_ghost_cutoff",
 PL = r"[Ff]ix platen|platen|fix_modify"
 add("platen", "platen_missing_z0", SPHERE_RUN + "fix top all platen hi\n",
     r"Illegal fix platen command: missing argument", PL)
+add("platen", "platen_dissipation_not_boolean", SPHERE_RUN +
+    "fix top all platen hi 0.01 dissipation often granular " + LAW + "\n",
+    r"Expected boolean parameter", PL)
 add("platen", "platen_bad_side", SPHERE_RUN + "fix top all platen up 0.01 granular " + LAW + "\n",
     r"side must be lo, hi or zcylinder, not up", PL)
 add("platen", "platen_nonnumeric_z0", SPHERE_RUN + "fix top all platen hi top granular " + LAW + "\n",

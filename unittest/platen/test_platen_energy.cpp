@@ -50,11 +50,12 @@ std::string sphere(double x, double y, double z, double d = 2 * R)
       "\n";
 }
 
-// the law of the package; the energies are tallied for it
+// the law of the package; the energies are tallied for it (the dissipation
+// with the keyword dissipation yes, which follows the law here)
 std::string law(double gn, double gt, double mu)
 {
   return "fazekas 1e6 " + num(gn) + " damping fazekas tangential fazekas 1e4 " + num(gt) + " " +
-      num(mu);
+      num(mu) + " dissipation yes";
 }
 
 // run nsteps, the expressions sampled every `every` steps by fix print into
@@ -477,4 +478,23 @@ TEST(PlatenEnergy, ScalarIsElasticEnergyAndEnergyYes)
   EXPECT_EQ(l.var("f_top[22]"), 0.0);
   EXPECT_EQ(l.var("f_top[23]"), 0.0);
   EXPECT_EQ(l.var("f_top"), 0.0);
+}
+
+TEST(PlatenEnergy, DissipationTallyIsOptional)
+{
+  // the damped bounce without 'dissipation yes': entry 23 stays 0 (the tally
+  // costs the fix about a quarter of its instructions), the others are kept;
+  // fix_modify turns it on
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene() + sphere(0, 0, 0));
+  l.cmd("fix 1 all nve/sphere\ntimestep 1e-7");
+  // overlapping by 1e-6 at rest: pushed out, damped, in contact for ~80 us
+  l.cmd("fix top all platen hi " + num(R - 1e-6) +
+        " granular fazekas 1e6 20 damping fazekas tangential fazekas 1e4 0 0");
+  l.cmd("thermo_style custom step f_top[22] f_top[23]\nrun 100");
+  EXPECT_GT(l.var("f_top[22]"), 0.0);    // in contact
+  EXPECT_EQ(l.var("f_top[23]"), 0.0);
+  l.cmd("fix_modify top dissipation yes\nrun 100");
+  EXPECT_GT(l.var("f_top[22]"), 0.0);
+  EXPECT_GT(l.var("f_top[23]"), 0.0);
 }
