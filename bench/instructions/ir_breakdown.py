@@ -80,6 +80,15 @@ def log_value(log, pattern):
     return float(m[-1]) if m else None
 
 
+def copy_prepared(prep, prefix):
+    """a scratch folder with the prepared state of examples/triaxial (prep.restart,
+    prep.vars), so that in.run's outputs do not land in out-<scale>/"""
+    tmp = tempfile.mkdtemp(prefix=prefix, dir=BUILD)
+    for f in ("prep.restart", "prep.vars"):
+        shutil.copy(os.path.join(prep, f), tmp)
+    return tmp
+
+
 def platen_case(lmp, grains, ztop, R, nsteps, tag):
     """bench/platen/in.platen_cost (nsteps each of platens + cylinder, platens,
     none), the cylinder as fix wall/gran zcylinder and as fix platen zcylinder:
@@ -194,9 +203,7 @@ def main():
     # grains in the hard cylinder fix platen zcylinder), same state, same run
     prep = os.path.join(ROOT, "examples", "triaxial", "out-paper")
     if "membrane_relaxed" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
-        tmp = tempfile.mkdtemp(prefix="ir.relaxed.", dir=BUILD)
-        for f in ("prep.restart", "prep.vars"):
-            shutil.copy(os.path.join(prep, f), tmp)
+        tmp = copy_prepared(prep, "ir.relaxed.")
         m, builds, parts = {}, {}, {}
         for variant in ("A", "B"):
             log = os.path.join(tmp, "log." + variant)
@@ -234,9 +241,7 @@ def main():
     # --- the triaxial scene (demo scale)
     prep = os.path.join(ROOT, "examples", "triaxial", "out-demo")
     if "scene" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
-        tmp = tempfile.mkdtemp(prefix="ir.scene.", dir=BUILD)
-        for f in ("prep.restart", "prep.vars"):
-            shutil.copy(os.path.join(prep, f), tmp)
+        tmp = copy_prepared(prep, "ir.scene.")
         total, fns = callgrind([lmp, "-var", "scale", "demo", "-var", "run", "c", "-var", "out", tmp,
                                 "-var", "dstrain", "0.002", "-var", "strain_max", "0.002",
                                 "-in", "in.run", "-log", os.path.join(tmp, "log"), "-screen", "none"],

@@ -91,7 +91,7 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
   pvar = capvar[0] = capvar[1] = -1;
   capflag = 0;
   workflag = 0;
-  work_local = work_total = 0.0;
+  work_local = 0.0;
 
   parse_value(lmp, arg[3], pvalue, pstr);
 
@@ -145,7 +145,7 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::RESTART);
 
   nfacetlist = maxfacetlist = 0;
-  for (int k = 0; k < 6; k++) local[k] = global[k] = 0.0;
+  for (int k = 0; k < 7; k++) local[k] = global[k] = 0.0;
   reduced = 1;
   checked = 0;
 }
@@ -514,8 +514,8 @@ void FixMembranePressure::accumulate()
         local[4] += vm;
     }
   }
-  MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&work_local, &work_total, 1, MPI_DOUBLE, MPI_SUM, world);
+  local[6] = work_local;
+  MPI_Allreduce(local, global, 7, MPI_DOUBLE, MPI_SUM, world);
   reduced = 1;
 }
 
@@ -546,8 +546,7 @@ double FixMembranePressure::compute_scalar()
 double FixMembranePressure::compute_vector(int n)
 {
   if (!reduced) accumulate();
-  if (n == 5) return work_total;
-  return global[n];
+  return global[n == 5 ? 6 : n];
 }
 
 // ----------------------------------------------------------------------
@@ -729,7 +728,7 @@ void FixMembranePressure::restart(char *buf)
   double work;
   memcpy(&work, buf + sizeof(bigint), sizeof(double));
   work_local = comm->me == 0 ? work : 0.0;
-  work_total = work;
+  global[6] = work;
 }
 
 /* ---------------------------------------------------------------------- */

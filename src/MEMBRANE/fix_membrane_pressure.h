@@ -83,10 +83,11 @@ class FixMembranePressure : public Fix {
   int nfacetlist, maxfacetlist;    // facets this proc computes
   int **facetlist;                 // local indices (closest images) of the 3 nodes
 
-  double local[6], global[6];    // force[3], area, volume (capped), membrane volume
-  int workflag;                  // 1: tally the pressure forces' work
-  double work_local;             // work on this rank's nodes so far (rank 0: + restart)
-  double work_total;             // the sum over the ranks (at the last accumulate())
+  // force[3], area, volume (capped), membrane volume, work so far (global[6]:
+  // the sum over the ranks at the last accumulate())
+  double local[7], global[7];
+  int workflag;         // 1: tally the pressure forces' work
+  double work_local;    // work on this rank's nodes so far (rank 0: + restart)
   int reduced;
   int checked;
 

@@ -110,15 +110,20 @@ Energies collide(const Collision &c, int nsteps_at_1us = 150)
   EXPECT_EQ(l.var("pe"), 0.0) << "the spheres must have separated";
   return e;
 }
+// the collision at dt = 1 us (e1) and 0.5 us (e2), for the order of the error
+void collide_at_two_dt(Collision c, Energies &e1, Energies &e2)
+{
+  c.dt = 1e-6;
+  e1 = collide(c);
+  c.dt = 0.5e-6;
+  e2 = collide(c);
+}
 }    // namespace
 
 TEST(ContactEnergy, ElasticCollisionConservesEnergySecondOrder)
 {
-  Collision c;
-  c.dt = 1e-6;
-  const Energies e1 = collide(c);
-  c.dt = 0.5e-6;
-  const Energies e2 = collide(c);
+  Energies e1, e2;
+  collide_at_two_dt(Collision(), e1, e2);
   if (membrane_testing::rank() == 0)
     printf("elastic head-on: E0 %.6e J, max elastic %.3e J, max |dE|/E0 %.3e (dt 1us) %.3e "
            "(0.5us), ratio %.2f; dissipated %.1e\n",
@@ -145,11 +150,8 @@ TEST(ContactEnergy, ElasticCollisionConservesEnergySecondOrder)
 TEST(ContactEnergy, DampedFrictionalCollisionBalance)
 {
   // oblique, with spin, normal and tangential dashpots and a sliding contact
-  Collision c = damped_oblique();
-  c.dt = 1e-6;
-  const Energies e1 = collide(c);
-  c.dt = 0.5e-6;
-  const Energies e2 = collide(c);
+  Energies e1, e2;
+  collide_at_two_dt(damped_oblique(), e1, e2);
   if (membrane_testing::rank() == 0)
     printf("damped oblique: E0 %.6e J, dissipated %.6e J (%.1f %%), max |E-E0|/E0 %.3e (dt 1us) "
            "%.3e (0.5us), ratio %.2f\n",
