@@ -7,7 +7,8 @@ BUILD = os.path.join(BENCH, "build")          # large data files, logs (git-igno
 RESULTS = os.path.join(BENCH, "results")
 LMP = os.environ.get("LMP", os.path.join(ROOT, "build", "lmp"))
 MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-          "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_mpi_yield_when_idle": "1"}
+          "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_mpi_yield_when_idle": "1",
+          "OMPI_MCA_hwloc_base_binding_policy": "none"}
 
 
 def machine():

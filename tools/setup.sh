@@ -47,6 +47,9 @@ stamp "built: $BUILD/lmp"
 
 # 3. what was asked for
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# Open MPI binds the ranks of every mpirun -np 1|2 to cores 0 (and 1): the
+# tests that ctest -j runs side by side would all share core 0
+export OMPI_MCA_hwloc_base_binding_policy=${OMPI_MCA_hwloc_base_binding_policy:-none}
 case $WHAT in
   test)
     stamp "running all tests"

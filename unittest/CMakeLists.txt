@@ -15,7 +15,8 @@ find_program(MPIEXEC_BIN NAMES mpiexec mpirun REQUIRED)
 set(MEMBRANE_TEST_ENV
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_btl_vader_single_copy_mechanism=none"
-  "OMPI_MCA_mpi_yield_when_idle=1" "OMP_NUM_THREADS=1" "OMP_PROC_BIND=false" "OMP_WAIT_POLICY=passive"
+  "OMPI_MCA_mpi_yield_when_idle=1" "OMPI_MCA_hwloc_base_binding_policy=none"
+  "OMP_NUM_THREADS=1" "OMP_PROC_BIND=false" "OMP_WAIT_POLICY=passive"
   "MEMBRANE_BUILD_DIR=${CMAKE_BINARY_DIR}" "MEMBRANE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 set(MEMBRANE_SKIP_IS_FAILURE "\\[  SKIPPED \\]")
 

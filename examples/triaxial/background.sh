@@ -26,6 +26,9 @@ NICE=${NICE:-19}
 here=$(cd "$(dirname "$0")" && pwd)
 out=$here/out-$scale
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
+# Open MPI binds the ranks of each mpirun -np 1|2 to cores 0 (and 1): jobs
+# started side by side would share core 0 (two 1-rank runs: half a core each)
+export OMPI_MCA_hwloc_base_binding_policy=${OMPI_MCA_hwloc_base_binding_policy:-none}
 cd "$here"
 if [ -n "$AFTER_PID" ]; then
   echo "$(date '+%F %T') waiting for pid $AFTER_PID (pid $$)" >> "$out/background.log"

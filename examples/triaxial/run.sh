@@ -23,6 +23,9 @@ case $scale in
   *) echo "scale must be demo, small or paper"; exit 1 ;;
 esac
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
+# Open MPI binds the ranks of each mpirun -np 1|2 to cores 0 (and 1): jobs
+# started side by side would share core 0 (two 1-rank runs: half a core each)
+export OMPI_MCA_hwloc_base_binding_policy=${OMPI_MCA_hwloc_base_binding_policy:-none}
 out=${OUT:-$here/out-$scale}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
