@@ -57,32 +57,39 @@ PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
   nextra = 1;
   pvector = new double[nextra];
   pvector[0] = 0.0;
-  stable_history_id();
 }
 
 /* ----------------------------------------------------------------------
    The ID of the FixNeighHistory that holds the contact history carries the
-   pair's instance number, counted over the whole process (Pair::instance_me,
-   LAMMPS 4Feb2025).  After 'clear', a second pair_style, or in a second
-   LAMMPS instance of a library process, it differs from the ID written in a
-   restart file, and read_restart then drops the history without a warning
-   (the log only says "Unused restart file peratom fix info").  Number this
-   style's history fix with the smallest number not in use instead: 0 for a
-   lone pair style, the same in every process.
+   pair's instance number (NEIGH_HISTORY_HH<instance_me>), counted over the
+   whole process (Pair::instance_me, LAMMPS 4Feb2025).  After 'clear', or in
+   a second LAMMPS instance of a library process, the reader's number
+   differs from the writer's, and read_restart then drops the history
+   without a warning (the log only says "Unused restart file peratom fix
+   info").  The restart file therefore carries the writer's number, and
+   read_restart_settings() gives it to this pair (before its history fix is
+   created from the dummy at the first init).  instance_me keeps LAMMPS's
+   own unique numbering otherwise: Neighbor::init() tells a new pair from the
+   one it replaced by its address *and* its instance number, and a pair that
+   took the place of its predecessor in memory with the same number kept no
+   neighbor list (null list: segfault in FixNeighHistory::post_neighbor).
 ------------------------------------------------------------------------- */
 
-void PairGranFazekasHistory::stable_history_id()
+void PairGranFazekasHistory::use_history_id(int k)
 {
-  int k = 0;
-  while (k != instance_me &&
-         (modify->get_fix_by_id("NEIGH_HISTORY_HH_DUMMY" + std::to_string(k)) ||
-          modify->get_fix_by_id("NEIGH_HISTORY_HH" + std::to_string(k))))
-    k++;
-  if (k == instance_me) return;
+  if (k == instance_me || fix_history) return;
+  const std::string dummy = "NEIGH_HISTORY_HH_DUMMY" + std::to_string(k);
+  if (modify->get_fix_by_id(dummy) || modify->get_fix_by_id("NEIGH_HISTORY_HH" + std::to_string(k))) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style gran/fazekas/history: the restart file's contact history "
+                     "belongs to fix NEIGH_HISTORY_HH{}, an ID in use: the history is not read",
+                     k);
+    return;
+  }
   modify->delete_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me));
   instance_me = k;
-  fix_dummy = dynamic_cast<FixDummy *>(
-      modify->add_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(dummy + " all DUMMY"));
 }
 
 PairGranFazekasHistory::~PairGranFazekasHistory()
@@ -256,22 +263,28 @@ double PairGranFazekasHistory::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
-// restart settings: tdamp + RESTART_V2, then the dissipation flag and the
-// energy dissipated so far (summed over the ranks; rank 0 carries it on).
-// Files of the first format hold tdamp (0 or 1) alone.
+// restart settings: tdamp + RESTART_V3, then the dissipation flag, the
+// energy dissipated so far (summed over the ranks; rank 0 carries it on)
+// and the number of the history fix's ID (see use_history_id()).  Files of
+// the second format (tdamp + RESTART_V2) lack the number: their writers
+// numbered the history fix with the smallest free number, 0 for a lone
+// pair style; files of the first format hold tdamp (0 or 1) alone, written
+// by builds that used the instance number (0 in a fresh process).
 static constexpr int RESTART_V2 = 16;
+static constexpr int RESTART_V3 = 32;
 
 void PairGranFazekasHistory::write_restart_settings(FILE *fp)
 {
-  const int code = tdamp + RESTART_V2;
+  const int code = tdamp + RESTART_V3;
   fwrite(&code, sizeof(int), 1, fp);
   fwrite(&dissipation_flag, sizeof(int), 1, fp);
   fwrite(&dissipated_total, sizeof(double), 1, fp);
+  fwrite(&instance_me, sizeof(int), 1, fp);
 }
 
 void PairGranFazekasHistory::read_restart_settings(FILE *fp)
 {
-  int code = 0;
+  int code = 0, history_id = 0;
   double total = 0.0;
   dissipation_flag = 0;
   if (comm->me == 0) {
@@ -280,10 +293,13 @@ void PairGranFazekasHistory::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &dissipation_flag, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, &total, sizeof(double), 1, fp, nullptr, error);
     }
+    if (code >= RESTART_V3) utils::sfread(FLERR, &history_id, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&code, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation_flag, 1, MPI_INT, 0, world);
-  tdamp = code >= RESTART_V2 ? code - RESTART_V2 : code;
+  MPI_Bcast(&history_id, 1, MPI_INT, 0, world);
+  tdamp = code >= RESTART_V3 ? code - RESTART_V3 : code >= RESTART_V2 ? code - RESTART_V2 : code;
+  use_history_id(history_id);
   MPI_Bcast(&total, 1, MPI_DOUBLE, 0, world);
   dissipated_total = total;
   dissipated = comm->me == 0 ? total : 0.0;

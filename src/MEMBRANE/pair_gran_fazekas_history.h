@@ -54,7 +54,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
   void allocate_params();
   void update_rigid_masses();
-  void stable_history_id();
+  void use_history_id(int);
 
   // effective mass of a pair; a frozen partner (fix freeze) counts as infinite
   double pair_meff(int i, int j) const

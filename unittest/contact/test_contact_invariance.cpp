@@ -2,11 +2,18 @@
 // under mpirun -n 2 and 4: rank 0 computes the serial reference on
 // MPI_COMM_SELF), newton on vs off, restart vs continuous run, for the pair
 // style, its /omp variant and pair granular with the fazekas sub-models,
-// with fix wall/gran (sub-models, per-atom history) as the walls.
+// with fix wall/gran (sub-models, per-atom history) as the walls; the pair
+// history across 'clear' + read_restart and a redefined pair style.
 #include "membrane_testing.h"
+
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -156,3 +163,82 @@ INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
                              if (c == '/') c = '_';
                            return n;
                          });
+
+// A pair style defined again (pair_style ... once more) is a new pair at,
+// often, the address of the one it replaces.  LAMMPS's Neighbor tells the
+// two apart by their instance numbers; a pair that shared its predecessor's
+// number kept no neighbor list and crashed in FixNeighHistory::post_neighbor
+// (bench/contact's sequence: gran/hertz/history, gran/fazekas/history/omp,
+// gran/fazekas/history tdamp literal).
+TEST(PairHistory, RedefinedPairStyleGetsANeighborList)
+{
+  Lmp l(MPI_COMM_WORLD);
+  l.cmd("package omp 1");
+  setup(l, "gran/fazekas/history", "on", "* * *");
+  l.cmd("run 20 post no");
+  const char *styles[] = {"gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1",
+                          "gran/fazekas/history/omp", "gran/fazekas/history tdamp literal",
+                          "gran/fazekas/history"};
+  for (int round = 0; round < 3; round++)
+    for (const char *st : styles) {
+      const std::string style(st);
+      l.cmd("pair_style " + style);
+      l.cmd(style.rfind("gran/hertz", 0) == 0 ? "pair_coeff * *" : "pair_coeff * * 1e6 1 1e4 1 0.5");
+      l.cmd("run 20 post no");
+      const auto *list = l.lmp->force->pair->list;
+      ASSERT_NE(list, nullptr) << style << " (round " << round << ")";
+      EXPECT_EQ(list->inum, l.lmp->atom->nlocal) << style;
+    }
+}
+
+// the tangential springs' share of the pair energy, pe - sum of 2/5 kn
+// delta^5/2 over the contacts (overlaps from compute pair/local p6, defined
+// as "pl" and invoked by the thermo output through compute "ov")
+double tangential_energy(Lmp &l, double kn)
+{
+  const double pe = l.var("pe");
+  l.var("c_ov");
+  auto *ov = (double *) lammps_extract_compute(l.lmp, "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR);
+  auto *rows = (int *) lammps_extract_compute(l.lmp, "pl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS);
+  double en = 0.0, sum = 0.0;
+  for (int m = 0; m < *rows; m++)
+    if (ov[m] > 0.0) en += 0.4 * kn * ov[m] * ov[m] * sqrt(ov[m]);
+  MPI_Allreduce(&en, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return pe - sum;
+}
+
+// write_restart, clear, read_restart: the reading pair has another instance
+// number than the writing one, and its history fix must still be the one in
+// the file (NEIGH_HISTORY_HH<writer's number>): the tangential springs'
+// energy 1/2 kt |xi|^2 (positions and the stored xi only, no velocities,
+// whose ghost copies are half a step old at the end of a run) comes back.
+TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
+{
+  const std::string file =
+      "contact_history_clear_" + std::to_string(membrane_testing::nranks()) + ".restart";
+  const std::string outputs = "compute pl all pair/local p6\n"
+                              "compute ov all reduce sum c_pl inputs local\n"
+                              "thermo_style custom step pe c_ov";
+  Lmp l(MPI_COMM_WORLD);
+  setup(l, "gran/fazekas/history", "on", "* * *");
+  l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");    // a second instance
+  l.cmd(outputs);
+  l.cmd("run 30 post no");    // the block expands: its contacts open after about 80 steps
+  const double pe = l.var("pe"), et = tangential_energy(l, 1e6);
+  EXPECT_GT(et, 1e-5 * pe) << "the tangential springs store energy to lose";    // 1.7e-4
+  l.cmd("write_restart " + file);
+  for (int k = 0; k < 2; k++) {
+    l.cmd("clear");
+    l.cmd("read_restart " + file);
+    l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
+          "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+          "1e4 1 0.5 zplane 0 0.0066\n"
+          "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+          "1e4 1 0.5 xplane 0 0.0066\nfix nve all nve/sphere\ntimestep 1e-6\n" + outputs);
+    l.cmd("run 0 post no");
+    EXPECT_NEAR(l.var("pe"), pe, 1e-12 * pe) << "read " << k + 1;
+    EXPECT_NEAR(tangential_energy(l, 1e6), et, 1e-6 * et) << "read " << k + 1 << ": history lost";
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (membrane_testing::rank() == 0) std::remove(file.c_str());
+}
