@@ -42,6 +42,13 @@ def write_input(path, data, steps, reps, nthreads):
             order.reverse()
         for s in order:
             ps, pc = STYLES[s]
+            # LAMMPS 4Feb2025: pair_style granular defined again with more history
+            # values per contact than the pair style it replaces (mindlin_classic 3,
+            # the fazekas sub-models 5) writes past the history pages (ASan:
+            # heap-buffer-overflow in PairGranular::compute; the 27,000-grain
+            # packing segfaulted; in.lammps_granular_redefine).  A run without a
+            # pair style in between avoids it; every style gets the same.
+            L += ["print '@BENCH reset'", "pair_style none", "run 0 post no"]
             L += ["pair_style %s" % ps, "pair_coeff %s" % pc,
                   "print '@BENCH %s %d'" % (s, r), "run %d" % steps]
     open(path, "w").write("\n".join(L) + "\n")
@@ -55,7 +62,7 @@ def run(data, tag, steps, reps, configs=CONFIGS):
         log = os.path.join(BUILD, "log.contact.%s.%s" % (tag, name))
         write_input(inp, data, steps, reps, nt)
         cmd, wall = lammps(inp, log, np=np, nthreads=nt)
-        runs = [r for r in parse_runs(log) if r["label"] and r["label"] != "warmup"]
+        runs = [r for r in parse_runs(log) if r["label"] and r["label"] not in ("warmup", "reset")]
         atoms = runs[0]["atoms"]
         per = {}
         for r in runs:
