@@ -21,11 +21,12 @@ Projection model (written down; the efficiencies are assumptions):
      on the shared machine), x modify_factor (1.0: in.run's extra fixes,
      the sealed rings and the curve, act on 276 ring nodes and a few
      globals)
-  here, 2 cores: t_step / (2 e2), e2 = 0.9 assumed
+  here, 2 cores: t_step / (2 e2), e2 = the measured 2-rank speed-up / 2
+     (0.9 assumed when that speed-up is below 1, i.e. the machine was busy)
   cluster: t_step / (P ecl), P = atoms / 2000 ranks, ecl = 0.8 assumed
-  The measured 2-rank and 1 x 2-thread speed-ups are reported; on this
-  2-core machine shared with other jobs (load average ~7) both were below
-  1, so they cannot calibrate the model."""
+  The measured 2-rank and 1 x 2-thread speed-ups are reported.  Open MPI
+  binds each mpirun's ranks to cores 0 (and 1); benchlib turns that off
+  (jobs started side by side shared core 0)."""
 import os, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -69,13 +70,19 @@ def run(cfg, data, hdata, mem, ztop, R, log=print):
 
 def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000):
     """projection of the four paper-scale runs and the preparation (model in
-    the module's docstring); returns the table"""
+    the module's docstring); returns the table.  The 2-core efficiency is the
+    measured 2-rank speed-up / 2 when that is above 1 (a machine that let the
+    runs have both cores), else the assumed e2."""
     H0, u0 = 46e-3, 1e-2
     one = res["configs"]["1 rank"]
     cpu = [l * c / 100.0 for l, c in zip(one["loop_s"]["values"], one["cpu_percent"])]
     t1 = min(cpu) / res["steps"] * modify_factor          # s of one core per step
     N = res["atoms"]
     P = max(2, int(N / atoms_per_rank))
+    S2 = {n: res["configs"][n]["speedup_vs_1rank"]["median"] for n in ("2 ranks", "1 rank x 2 threads")}
+    measured = S2["2 ranks"] > 1.0
+    if measured:
+        e2 = S2["2 ranks"] / 2
     rows = []
     for dt in dts:
         for run, u in (("a", u0), ("b", u0), ("c", 2 * u0), ("d", 2 * u0), ("prep", None)):
@@ -87,14 +94,13 @@ def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6), e2=0.9, ecl=0.8, a
     for dt in dts:
         sel = [r for r in rows if r["dt"] == dt]
         tot[str(dt)] = {k: sum(r[k] for r in sel) for k in ("here_1core_h", "here_2cores_h", "cluster_h")}
-    S2 = {n: res["configs"][n]["speedup_vs_1rank"]["median"] for n in ("2 ranks", "1 rank x 2 threads")}
     return {"t_step_1core_s": t1, "t_step_1core_from": "min over repetitions of loop time x %CPU / steps (1 rank)",
             "measured_speedup_2cores": S2,
-            "efficiency_2cores_assumed": e2, "efficiency_cluster_assumed": ecl, "cluster_ranks": P,
+            "efficiency_2cores": e2, "efficiency_2cores_from": "measured (2-rank speed-up / 2)" if measured
+            else "assumed (the measured 2-rank speed-up was below 1: the machine was busy)",
+            "efficiency_cluster_assumed": ecl, "cluster_ranks": P,
             "atoms_per_rank": atoms_per_rank, "modify_factor": modify_factor,
-            "prep_steps_at_1e-6": prep_steps, "rows": rows, "totals_h": tot,
-            "note": "the measured 2-rank and 2-thread speed-ups (< 1) are dominated by the other jobs on this "
-                    "2-core machine and are not used; the efficiencies are assumptions"}
+            "prep_steps_at_1e-6": prep_steps, "rows": rows, "totals_h": tot}
 
 
 def plot(res, path):
@@ -117,7 +123,7 @@ def plot(res, path):
             rows = [r for r in pr["rows"] if r["dt"] == dt]
             x = range(len(rows))
             axs[1].plot(x, [r["here_1core_h"] for r in rows], mk + ":", label="here, 1 core, dt %g" % dt)
-            axs[1].plot(x, [r["here_2cores_h"] for r in rows], mk + "-", label="here, 2 cores (e=%.1f), dt %g" % (pr["efficiency_2cores_assumed"], dt))
+            axs[1].plot(x, [r["here_2cores_h"] for r in rows], mk + "-", label="here, 2 cores (e=%.2f), dt %g" % (pr["efficiency_2cores"], dt))
             axs[1].plot(x, [r["cluster_h"] for r in rows], mk + "--", label="cluster %d ranks (e=%.1f), dt %g" % (pr["cluster_ranks"], pr["efficiency_cluster_assumed"], dt))
         axs[1].set_xticks(range(5)); axs[1].set_xticklabels(["a", "b", "c", "d", "prep"])
         axs[1].axhline(1, color="grey", lw=0.6, ls=":")
