@@ -90,6 +90,9 @@ void PairGranFazekasHistory::use_history_id(int k)
   modify->delete_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me));
   instance_me = k;
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(dummy + " all DUMMY"));
+  // the pairs created after this one must not get its number (a restart
+  // written after 'clear's carries a number this process has not counted to)
+  if (instance_total <= k) instance_total = k + 1;
 }
 
 PairGranFazekasHistory::~PairGranFazekasHistory()

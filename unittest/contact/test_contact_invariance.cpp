@@ -221,10 +221,13 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
                               "thermo_style custom step pe c_ov";
   Lmp l(MPI_COMM_WORLD);
   setup(l, "gran/fazekas/history", "on", "* * *");
-  l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");    // a second instance
+  // another instance (the same style name again would only re-read the settings)
+  l.cmd("pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1\npair_coeff * *");
+  l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");
   l.cmd(outputs);
   l.cmd("run 30 post no");    // the block expands: its contacts open after about 80 steps
   const double pe = l.var("pe"), et = tangential_energy(l, 1e6);
+  const int writer = LAMMPS_NS::Pair::instance_total - 1;    // the last pair made
   EXPECT_GT(et, 1e-5 * pe) << "the tangential springs store energy to lose";    // 1.7e-4
   l.cmd("write_restart " + file);
   for (int k = 0; k < 2; k++) {
@@ -238,6 +241,25 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
     l.cmd("run 0 post no");
     EXPECT_NEAR(l.var("pe"), pe, 1e-12 * pe) << "read " << k + 1;
     EXPECT_NEAR(tangential_energy(l, 1e6), et, 1e-6 * et) << "read " << k + 1 << ": history lost";
+  }
+  // a process that has counted fewer pair styles than the writer (a fresh
+  // one reading a restart written after 'clear's): the pair takes the
+  // writer's number, and the pair style defined next must get another one
+  // (the same number at the same address: no neighbor list, see above)
+  l.cmd("clear");
+  ASSERT_GT(writer, 0);
+  LAMMPS_NS::Pair::instance_total = writer - 1;    // the reader gets writer - 1, takes writer
+  l.cmd("read_restart " + file);
+  l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
+        "fix nve all nve/sphere\ntimestep 1e-6");
+  l.cmd("run 1 post no");
+  for (int k = 0; k < 4; k++) {
+    if (k % 2 == 0)
+      l.cmd("pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1\npair_coeff * *");
+    else
+      l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");
+    l.cmd("run 1 post no");
+    ASSERT_NE(l.lmp->force->pair->list, nullptr) << "pair style defined again, " << k + 1;
   }
   MPI_Barrier(MPI_COMM_WORLD);
   if (membrane_testing::rank() == 0) std::remove(file.c_str());
