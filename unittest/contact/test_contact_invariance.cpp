@@ -7,13 +7,12 @@
 #include "membrane_testing.h"
 
 #include "force.h"
-#include "modify.h"
+#include "membrane_contact.h"
 #include "neigh_list.h"
 #include "pair.h"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -31,6 +30,13 @@ std::string pair_lines(const std::string &style)
   return "pair_style " + style + "\npair_coeff * * 1e6 1 1e4 1 0.5";
 }
 
+// granular walls with the fazekas sub-models (per-atom history)
+const std::string WALLS =
+    "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+    "1e4 1 0.5 zplane 0 0.0066\n"
+    "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+    "1e4 1 0.5 xplane 0 0.0066\n";
+
 // a dense block of 6x6x6 overlapping grains that expands against granular walls
 void setup(Lmp &l, const std::string &style, const std::string &newton, const std::string &procs)
 {
@@ -42,14 +48,17 @@ void setup(Lmp &l, const std::string &style, const std::string &newton, const st
         "lattice sc 0.00089\nregion blk block 0.5 6.5 0.5 6.5 0.5 6.5\n"
         "create_atoms 1 region blk\nreset_atoms id sort yes\nset type 1 diameter 0.9e-3\nset type 1 density 7500\n"
         "velocity all create 1e-12 4711 loop geom\nvelocity all set 0.01 -0.02 0.03 sum yes\n"
-        "set type 1 omega 30 -20 10\n" + pair_lines(style) + "\n"
-        "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-        "1e4 1 0.5 zplane 0 0.0066\n"
-        "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-        "1e4 1 0.5 xplane 0 0.0066\n"
+        "set type 1 omega 30 -20 10\n" + pair_lines(style) + "\n" + WALLS +
         "fix nve all nve/sphere\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
         "timestep 1e-6\nthermo 100");
 }
+
+// what a restart does not carry: pair style and coefficients come from the
+// file; fixes are re-specified with the same IDs, so fix wall/gran finds its
+// per-atom history
+const std::string AFTER_READ_RESTART =
+    "comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n" + WALLS +
+    "fix nve all nve/sphere\ntimestep 1e-6";
 
 std::vector<std::vector<double>> state(Lmp &l)
 {
@@ -135,14 +144,7 @@ TEST_P(Invariance, RestartEqualsContinuousRun)
   if (style.find("/omp") != std::string::npos) l.cmd("package omp 2");
   // the restart command appends the timestep to a file name without '*'
   l.cmd("read_restart " + file + "." + std::to_string(NSTEP / 2));
-  // pair style and coefficients come from the restart; fixes are re-specified
-  // with the same IDs, so fix wall/gran finds its per-atom history
-  l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
-        "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-        "1e4 1 0.5 zplane 0 0.0066\n"
-        "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-        "1e4 1 0.5 xplane 0 0.0066\n"
-        "fix nve all nve/sphere\ntimestep 1e-6");
+  l.cmd(AFTER_READ_RESTART);
   l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
   auto rest = state(l);
   double diff = 0.0;
@@ -183,7 +185,8 @@ TEST(PairHistory, RedefinedPairStyleGetsANeighborList)
     for (const char *st : styles) {
       const std::string style(st);
       l.cmd("pair_style " + style);
-      l.cmd(style.rfind("gran/hertz", 0) == 0 ? "pair_coeff * *" : "pair_coeff * * 1e6 1 1e4 1 0.5");
+      l.cmd(style.rfind("gran/hertz", 0) == 0 ? "pair_coeff * *"
+                                              : "pair_coeff * * 1e6 1 1e4 1 0.5");
       l.cmd("run 20 post no");
       const auto *list = l.lmp->force->pair->list;
       ASSERT_NE(list, nullptr) << style << " (round " << round << ")";
@@ -191,18 +194,20 @@ TEST(PairHistory, RedefinedPairStyleGetsANeighborList)
     }
 }
 
-// the tangential springs' share of the pair energy, pe - sum of 2/5 kn
-// delta^5/2 over the contacts (overlaps from compute pair/local p6, defined
-// as "pl" and invoked by the thermo output through compute "ov")
+// the tangential springs' share of the pair energy: pe - the Hertz springs'
+// energy (membrane_contact.h's elastic_energy without xi) of the contacts,
+// overlaps from compute pair/local p6 (defined as "pl" and invoked by the
+// thermo output through compute "ov")
 double tangential_energy(Lmp &l, double kn)
 {
   const double pe = l.var("pe");
   l.var("c_ov");
   auto *ov = (double *) lammps_extract_compute(l.lmp, "pl", LMP_STYLE_LOCAL, LMP_TYPE_VECTOR);
   auto *rows = (int *) lammps_extract_compute(l.lmp, "pl", LMP_STYLE_LOCAL, LMP_SIZE_ROWS);
+  const double noxi[3] = {0.0, 0.0, 0.0};
   double en = 0.0, sum = 0.0;
   for (int m = 0; m < *rows; m++)
-    if (ov[m] > 0.0) en += 0.4 * kn * ov[m] * ov[m] * sqrt(ov[m]);
+    en += LAMMPS_NS::MembraneContact::elastic_energy(kn, 0.0, ov[m], noxi);
   MPI_Allreduce(&en, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   return pe - sum;
 }
@@ -233,11 +238,7 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
   for (int k = 0; k < 2; k++) {
     l.cmd("clear");
     l.cmd("read_restart " + file);
-    l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
-          "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-          "1e4 1 0.5 zplane 0 0.0066\n"
-          "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-          "1e4 1 0.5 xplane 0 0.0066\nfix nve all nve/sphere\ntimestep 1e-6\n" + outputs);
+    l.cmd(AFTER_READ_RESTART + "\n" + outputs);
     l.cmd("run 0 post no");
     EXPECT_NEAR(l.var("pe"), pe, 1e-12 * pe) << "read " << k + 1;
     EXPECT_NEAR(tangential_energy(l, 1e6), et, 1e-6 * et) << "read " << k + 1 << ": history lost";
@@ -250,8 +251,7 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
   ASSERT_GT(writer, 0);
   LAMMPS_NS::Pair::instance_total = writer - 1;    // the reader gets writer - 1, takes writer
   l.cmd("read_restart " + file);
-  l.cmd("comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
-        "fix nve all nve/sphere\ntimestep 1e-6");
+  l.cmd(AFTER_READ_RESTART);
   l.cmd("run 1 post no");
   for (int k = 0; k < 4; k++) {
     if (k % 2 == 0)
