@@ -2,12 +2,15 @@
 """MEMBRANE benchmarks: one command for issues 3 (contact law), 4 (membrane)
 and 5 (platens + cylinder).  Usage (from anywhere):
 
-    /usr/bin/python3 bench/run_all.py [--quick] [--fresh]
+    /usr/bin/python3 bench/run_all.py [--quick] [--fresh] [--jobs N]
         [--only contact,membrane,platen,accuracy,stability,skip,scaling]
 
 --quick: 1/8 of the grains (3,375; half the cylinder's radius and height,
 a 72x54-node membrane) and fewer steps: a few minutes.  The full set uses
 27,000 grains and the paper's 138x108-node membrane.
+--jobs N: the accuracy part runs N of its compressions at a time (one core
+each); every compression is stored in bench/build/ as it ends, so a run
+that is stopped goes on where it was when started again.
 Packings are made once with LAMMPS itself (bench/packing/) and kept in
 bench/build/ (git-ignored); results go to bench/results/*.json and *.png."""
 import argparse, json, os, shutil, subprocess, sys, time
@@ -256,6 +259,8 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default=ALL)
     ap.add_argument("--fresh", action="store_true", help="rerun the triaxial compressions stored in bench/build")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="accuracy: run this many compressions at a time (each on one core)")
     a = ap.parse_args()
     if a.fresh:
         os.environ["BENCH_FRESH"] = "1"
@@ -307,7 +312,7 @@ def main():
     if "accuracy" in todo:
         import bench_accuracy
         print("accuracy benchmark (run time against error) ...", flush=True)
-        r = bench_accuracy.run(c6)
+        r = bench_accuracy.run(c6, jobs=a.jobs)
         r.update(meta)
         write_json("accuracy%s.json" % cfg["sfx"], r)
         bench_accuracy.plot(r, os.path.join(RESULTS, "accuracy%s.png" % cfg["sfx"]))

@@ -51,12 +51,34 @@ def ratio_on(grid, curve):
     return np.interp(grid, s, r)
 
 
-def run(cfg, log=print):
+def plan(cfg):
+    """the compressions of the benchmark: (role, tag, -var options), every
+    dt of the sweep in both modes (run() skips a mode's larger dt after its
+    first failure)"""
+    dref, seeds = cfg["acc_dt_ref"], cfg["acc_ens_seeds"]
+    pert, ptight = cfg.get("acc_pert", 1e-6), cfg.get("acc_pert_tight")
+    specs = [("ref", "ref.dt%g" % dref, dict(dt=dref))]
+    for k, dt in enumerate(cfg["acc_dts"]):
+        for m in (("stable", "literal") if k % 2 == 0 else ("literal", "stable")):
+            specs.append(("sweep", "%s.dt%g" % (m, dt), dict(dt=dt, tdamp=m)))
+    specs += [("ens", "ens.p%g.seed%d" % (pert, s), dict(dt=dref, seed=s, pert=pert)) for s in seeds]
+    if cfg.get("acc_tiny", True):   # pert 1e-9 m/s
+        specs.append(("tiny", "ens.seed1", dict(dt=dref, seed=1)))
+    if ptight:
+        specs += [("tight", "ens.p%g.seed%d" % (ptight, s), dict(dt=dref, seed=s, pert=ptight)) for s in seeds]
+    specs += [("skin", "skin%g.dt%g" % (sk, cfg["acc_skin_dt"]), dict(dt=cfg["acc_skin_dt"], skin=sk))
+              for sk in cfg["acc_skins"]]
+    return specs
+
+
+def run(cfg, log=print, jobs=1):
+    """jobs > 1: the compressions run that many at a time first (each is
+    stored in bench/build and taken from there by the pass that follows)"""
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     smax = cfg["acc_strain"]
-    runs = []
 
-    def one(tag, **v):
+    def one(tag, v):
+        v = dict(v)
         v.setdefault("skin", 0.2e-3)
         v.setdefault("tdamp", "stable")
         v.setdefault("seed", 0)
@@ -67,41 +89,45 @@ def run(cfg, log=print):
             tag, "ok  " if r["ok"] else "FAIL", st["cpu_s"] if st else 0, st["loop"] if st else 0,
             "" if r["ok"] else "  (" + str(r["error"]) + ")"))
         r["tag"] = tag
-        runs.append(r)
         return r
 
     dref = cfg["acc_dt_ref"]
     ens_seeds = cfg["acc_ens_seeds"]
     pert = cfg.get("acc_pert", 1e-6)
-    log("  reference dt = %g s, ensemble seeds %s, strain to %g" % (dref, ens_seeds, smax))
-    ref = one("ref.dt%g" % dref, dt=dref)
+    specs = plan(cfg)
+    log("  reference dt = %g s, ensemble seeds %s, strain to %g, %d runs, %d at a time" % (
+        dref, ens_seeds, smax, len(specs), jobs))
+    if jobs > 1:
+        from concurrent.futures import ThreadPoolExecutor
+        with ThreadPoolExecutor(jobs) as ex:   # the smallest dt (longest) first
+            list(ex.map(lambda sp: one(sp[1], sp[2]), sorted(specs, key=lambda sp: sp[2]["dt"])))
+    ref = one(specs[0][1], specs[0][2])
     if not ref["ok"]:
         raise RuntimeError("the reference run failed: %s" % ref["error"])
     ens = [ref]
     dead = set()
     sweep = {m: [] for m in ("stable", "literal")}
-    todo = list(cfg["acc_dts"])
-    for k, dt in enumerate(todo):
-        for m in (("stable", "literal") if k % 2 == 0 else ("literal", "stable")):
-            if m in dead:
+    tiny, tight, skins = None, [], []
+    for role, tag, v in specs[1:]:
+        if role == "sweep":
+            if v["tdamp"] in dead:
                 continue
-            r = one("%s.dt%g" % (m, dt), dt=dt, tdamp=m)
-            r["dt"], r["tdamp"] = dt, m
-            sweep[m].append(r)
+            r = one(tag, v)
+            r["dt"], r["tdamp"] = v["dt"], v["tdamp"]
+            sweep[v["tdamp"]].append(r)
             if not r["ok"]:
-                dead.add(m)
-        if k < len(ens_seeds):
-            ens.append(one("ens.p%g.seed%d" % (pert, ens_seeds[k]), dt=dref, seed=ens_seeds[k], pert=pert))
-    for s in ens_seeds[len(todo):]:
-        ens.append(one("ens.p%g.seed%d" % (pert, s), dt=dref, seed=s, pert=pert))
-    tiny = one("ens.seed1", dt=dref, seed=1) if cfg.get("acc_tiny", True) else None   # pert 1e-9 m/s
+                dead.add(v["tdamp"])
+        elif role == "ens":
+            ens.append(one(tag, v))
+        elif role == "tiny":
+            tiny = one(tag, v)
+        elif role == "tight":
+            tight.append(one(tag, v))
+        else:
+            r = one(tag, v)
+            r["skin"] = v["skin"]
+            skins.append(r)
     ptight = cfg.get("acc_pert_tight")
-    tight = [one("ens.p%g.seed%d" % (ptight, s), dt=dref, seed=s, pert=ptight) for s in ens_seeds] if ptight else []
-    skins = []
-    for sk in cfg["acc_skins"]:
-        r = one("skin%g.dt%g" % (sk, cfg["acc_skin_dt"]), dt=cfg["acc_skin_dt"], skin=sk)
-        r["skin"] = sk
-        skins.append(r)
 
     # ---- errors ----
     grid = np.arange(cfg.get("acc_eps_lo", 0.002), smax - 0.001 + 1e-12, 0.00025)
