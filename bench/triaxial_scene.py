@@ -17,6 +17,20 @@ def scale_vars(scale):
     return float(v["s"]), int(v["Ngrains"])
 
 
+def scene_vars(prep):
+    """the -var options that put a LAMMPS input of the benchmarks onto the
+    prepared state in prep: tri, out, and scale (from prep.vars, written by
+    in.prepare) where it is not the inputs' default, demo; without it a
+    sample of another scale would run with scale.demo's platens and rates"""
+    prep = os.path.abspath(prep)
+    first = open(os.path.join(prep, "prep.vars")).readline()
+    scale = first.split("(scale")[1].split(")")[0].strip() if "(scale" in first else "demo"
+    v = dict(tri=TRI, out=prep)
+    if scale != "demo":
+        v["scale"] = scale
+    return v
+
+
 def prepared(scale="demo", seed=20051, np=1, log=print):
     """directory with prep.restart / prep.vars of this scale and seed (made once)"""
     out = os.path.join(BUILD, "tri-%s-s%d" % (scale, seed))
@@ -61,7 +75,7 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     prep = os.path.abspath(prep)
     log = os.path.join(prep, "log." + name)
     cname = "curve." + name
-    vv = dict(tri=TRI, out=prep, cname=cname, label=name)
+    vv = dict(scene_vars(prep), cname=cname, label=name)
     vv.update(v)
     cache = log + ".json"
     key = [np, nthreads, extra, sorted((k, str(x)) for k, x in vv.items())]

@@ -39,8 +39,8 @@ VARIANTS = [
 def run(cfg, log=print):
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     lg = os.path.join(prep, "log.skip")
-    cmd, _ = lammps(os.path.join(HERE, "in.skip"), lg, cwd=prep, variables={
-        "tri": ts.TRI, "out": prep, "nchunk": cfg["skip_chunk"], "nround": cfg["skip_rounds"]})
+    cmd, _ = lammps(os.path.join(HERE, "in.skip"), lg, cwd=prep, variables=dict(
+        ts.scene_vars(prep), nchunk=cfg["skip_chunk"], nround=cfg["skip_rounds"]))
     runs = {}
     for r in parse_runs(lg):
         if r["label"]:
@@ -111,9 +111,9 @@ def profile(cfg, log=print):
     data = os.path.join(prep, "perf.data")
     H0 = float(open(os.path.join(prep, "prep.vars")).read().split("H0 equal")[1].split()[0])
     smax = cfg["prof_steps"] * 1e-6 * 2e-2 / H0
+    sv = dict(ts.scene_vars(prep), strain_max=repr(smax), cname="curve.perf", label="perf")
     cmd = ["perf", "record", "-F", "499", "-o", data, LMP, "-in", os.path.join(os.path.dirname(HERE), "accuracy", "in.compress"),
-           "-var", "tri", ts.TRI, "-var", "out", prep, "-var", "strain_max", repr(smax), "-var", "cname", "curve.perf",
-           "-var", "label", "perf", "-log", os.path.join(prep, "log.perf"), "-screen", "none"]
+           "-log", os.path.join(prep, "log.perf"), "-screen", "none"] + [a for k, x in sv.items() for a in ("-var", k, str(x))]
     p = subprocess.run(cmd, cwd=prep, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1", **MPIENV))
     if p.returncode != 0:
         return {"error": p.stderr[-500:]}
