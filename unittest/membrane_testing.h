@@ -15,9 +15,9 @@
 #include "thermo.h"
 #include "update.h"
 
-#include <mpi.h>
 #include <cstdlib>
 #include <cstring>
+#include <mpi.h>
 #include <sstream>
 #include <string>
 #include <vector>

@@ -775,9 +775,9 @@ void FixPlaten::post_force(int /*vflag*/)
         cross3(omega, nx, wxn);
         scaleadd3(model->delta, wxn, wl, wl);
       }
-      sums[8] += MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr,
-                                                    model->fs, model->vtr, wl, kt_e,
-                                                    lensq3(xi) - xi2old, dt);
+      sums[8] +=
+          MembraneContact::dissipated_energy(model->Fnormal, model->Fntot, model->vnnr, model->fs,
+                                             model->vtr, wl, kt_e, lensq3(xi) - xi2old, dt);
     }
 
     const double *fi = model->forces;

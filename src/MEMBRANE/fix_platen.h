@@ -118,8 +118,8 @@ class FixPlaten : public Fix {
   int energy_tally, energy_warned, xi_index;
   int dissip_flag;    // 1: tally the contacts' dissipation (keyword dissipation yes)
   double kn_e, kt_e;
-  double dzstep;          // the pivot's z change in this step's drift
-  double **sealstate;     // per atom: z, vz at the end of the last step, fz of it
+  double dzstep;         // the pivot's z change in this step's drift
+  double **sealstate;    // per atom: z, vz at the end of the last step, fz of it
   double platen_ke() const;
   void set_energy_model();
   double lost_spring_energy(const double *h) const;

@@ -130,8 +130,8 @@ namespace MembraneContact {
      on the body acting at the sphere's centre.) */
 
   static inline double dissipated_energy(double fe, double fn, double vn, const double *fs,
-                                         const double *vt, const double *wl, double kt,
-                                         double dxi2, double dt)
+                                         const double *vt, const double *wl, double kt, double dxi2,
+                                         double dt)
   {
     const double pt = fs[0] * (vt[0] + wl[0]) + fs[1] * (vt[1] + wl[1]) + fs[2] * (vt[2] + wl[2]);
     return ((fe - fn) * vn - pt) * dt - 0.5 * kt * dxi2;
@@ -220,8 +220,7 @@ namespace MembraneContact {
                                   const double *del, double rsq, double radi, double radj,
                                   const double *vi, const double *vj, const double *omi,
                                   const double *omj, double *xi, double *fij, double *tori,
-                                  double *torj, double &fnout, double *fsout,
-                                  Energy *en = nullptr)
+                                  double *torj, double &fnout, double *fsout, Energy *en = nullptr)
   {
     const double r = sqrt(rsq);
     const double rinv = 1.0 / r;
@@ -247,8 +246,8 @@ namespace MembraneContact {
         const double ws[3] = {omi[0] + omj[0], omi[1] + omj[1], omi[2] + omj[2]};
         const double wl[3] = {h * (ws[1] * n[2] - ws[2] * n[1]), h * (ws[2] * n[0] - ws[0] * n[2]),
                               h * (ws[0] * n[1] - ws[1] * n[0])};
-        en->dissipated += dissipated_energy(c.kn * delta * sqrt(delta), fn, vn, fs, vt, wl, c.kt,
-                                            dxi2, dt);
+        en->dissipated +=
+            dissipated_energy(c.kn * delta * sqrt(delta), fn, vn, fs, vt, wl, c.kt, dxi2, dt);
       }
     }
 

@@ -48,8 +48,8 @@ static const char cite_membrane[] =
 /* ---------------------------------------------------------------------- */
 
 PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE),
-    dissipation_flag(0), dissipated(0.0), dissipated_total(0.0)
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), dissipation_flag(0),
+    dissipated(0.0), dissipated_total(0.0)
 {
   size_history = MembraneContact::NHISTORY;
   single_extra = 6;
@@ -79,7 +79,8 @@ void PairGranFazekasHistory::use_history_id(int k)
 {
   if (k == instance_me || fix_history) return;
   const std::string dummy = "NEIGH_HISTORY_HH_DUMMY" + std::to_string(k);
-  if (modify->get_fix_by_id(dummy) || modify->get_fix_by_id("NEIGH_HISTORY_HH" + std::to_string(k))) {
+  if (modify->get_fix_by_id(dummy) ||
+      modify->get_fix_by_id("NEIGH_HISTORY_HH" + std::to_string(k))) {
     if (comm->me == 0)
       error->warning(FLERR,
                      "Pair style gran/fazekas/history: the restart file's contact history "
@@ -125,13 +126,13 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   update_rigid_masses();
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  dissipated += compute_loop_energy(
-      0, list->inum, atom->f, atom->torque,
-      [&](int i, int j, const double *fij, const double *del, double evdwl) {
-        if (evflag)
-          ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1], fij[2], del[0],
-                       del[1], del[2]);
-      });
+  dissipated +=
+      compute_loop_energy(0, list->inum, atom->f, atom->torque,
+                          [&](int i, int j, const double *fij, const double *del, double evdwl) {
+                            if (evflag)
+                              ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1],
+                                           fij[2], del[0], del[1], del[2]);
+                          });
   sum_dissipated();
 }
 
@@ -143,7 +144,8 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
 
 void PairGranFazekasHistory::sum_dissipated()
 {
-  if (dissipation_flag) MPI_Allreduce(&dissipated, &dissipated_total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (dissipation_flag)
+    MPI_Allreduce(&dissipated, &dissipated_total, 1, MPI_DOUBLE, MPI_SUM, world);
   pvector[0] = comm->me == 0 ? dissipated_total : 0.0;
 }
 

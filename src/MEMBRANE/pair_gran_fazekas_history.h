@@ -192,7 +192,8 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
                              Tally tally)
   {
     if (dissipation_flag) return compute_loop<true>(iifrom, iito, f, torque, tally);
-    if (eflag_either) compute_loop<true>(iifrom, iito, f, torque, tally);
+    if (eflag_either)
+      compute_loop<true>(iifrom, iito, f, torque, tally);
     else
       compute_loop<false>(iifrom, iito, f, torque, tally);
     return 0.0;

@@ -37,9 +37,9 @@ std::string num(double x)
 
 struct Collision {
   double gn = 0.0, gt = 0.0, mu = 0.0;
-  double v = 0.8;         // approach speed along x (each sphere v/2)
-  double b = 0.0;         // impact parameter (y offset, m)
-  double spin = 0.0;      // spin of sphere 1 about z (rad/s)
+  double v = 0.8;       // approach speed along x (each sphere v/2)
+  double b = 0.0;       // impact parameter (y offset, m)
+  double spin = 0.0;    // spin of sphere 1 about z (rad/s)
   double dt = 1e-6;
   std::string newton = "on";
 };
@@ -59,16 +59,18 @@ Collision damped_oblique()
 // two equal spheres approaching along x, touching at x = 0; the energies of
 // every step of the collision
 struct Energies {
-  double e0 = 0.0;         // total at the start (kinetic, no contact)
-  double maxerr = 0.0;     // max |E_total - e0| over the run
-  double ke_end = 0.0;     // kinetic (translation + rotation) at the end
-  double diss_end = 0.0;   // dissipated energy at the end
-  double el_max = 0.0;     // largest elastic energy seen
+  double e0 = 0.0;          // total at the start (kinetic, no contact)
+  double maxerr = 0.0;      // max |E_total - e0| over the run
+  double ke_end = 0.0;      // kinetic (translation + rotation) at the end
+  double diss_end = 0.0;    // dissipated energy at the end
+  double el_max = 0.0;      // largest elastic energy seen
 };
 
 void setup(Lmp &l, const Collision &c)
 {
-  l.cmd("units si\natom_style sphere\natom_modify map array\nboundary f f f\nprocessors * 1 1\nnewton " + c.newton +
+  l.cmd("units si\natom_style sphere\natom_modify map array\nboundary f f f\nprocessors * 1 "
+        "1\nnewton " +
+        c.newton +
         "\ncomm_modify vel yes\nregion box block -0.004 0.004 -0.004 0.004 -0.004 0.004\n"
         "create_box 1 box");
   // on several ranks the box splits at x = 0, between the two spheres; they
@@ -204,7 +206,8 @@ TEST(ContactEnergy, SameOnAnyRanksAndNewton)
 TEST(ContactEnergy, DissipationGoesOnThroughRestart)
 {
   Collision c = damped_oblique();
-  const std::string file = "contact_energy_" + std::to_string(membrane_testing::rank()) + ".restart";
+  const std::string file =
+      "contact_energy_" + std::to_string(membrane_testing::rank()) + ".restart";
   double split = 0.0, mid = 0.0;
   {
     Lmp l(MPI_COMM_SELF);

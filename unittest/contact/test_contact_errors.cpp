@@ -36,7 +36,8 @@ TEST(ContactErrors, PairCoeffs)
 {
   const std::string p = std::string(BASE) + "pair_style gran/fazekas/history\n";
   expect_error(p, "pair_coeff * * 1e6 1 1e4 1", "Pair coeff for gran/fazekas/history: expected");
-  expect_error(p, "pair_coeff * * 1e6 1 1e4 1 0.5 7", "Pair coeff for gran/fazekas/history: expected");
+  expect_error(p, "pair_coeff * * 1e6 1 1e4 1 0.5 7",
+               "Pair coeff for gran/fazekas/history: expected");
   expect_error(p, "pair_coeff * * -1e6 1 1e4 1 0.5", "kn must be > 0");
   expect_error(p, "pair_coeff * * 1e6 -1 1e4 1 0.5", "gn must be >= 0");
   expect_error(p, "pair_coeff * * 1e6 1 0 1 0.5", "kt must be > 0");
@@ -50,8 +51,10 @@ TEST(ContactErrors, PairStyleSettings)
 {
   expect_error(BASE, "pair_style gran/fazekas/history tdamp maybe",
                "gran/fazekas/history: unknown tdamp value maybe");
-  expect_error(BASE, "pair_style gran/fazekas/history foo", "gran/fazekas/history: unknown keyword foo");
-  expect_error(BASE, "pair_style gran/fazekas/history tdamp", "Illegal pair_style gran/fazekas/history tdamp");
+  expect_error(BASE, "pair_style gran/fazekas/history foo",
+               "gran/fazekas/history: unknown keyword foo");
+  expect_error(BASE, "pair_style gran/fazekas/history tdamp",
+               "Illegal pair_style gran/fazekas/history tdamp");
 }
 
 TEST(ContactErrors, Initialisation)
@@ -60,12 +63,14 @@ TEST(ContactErrors, Initialisation)
   // ghost velocities missing
   expect_error(std::string(BASE) + ok, "run 0", "comm_modify vel yes");
   // a type pair without coefficients
-  expect_error(std::string(BASE) + "comm_modify vel yes\npair_style gran/fazekas/history\n"
-               "pair_coeff 1 1 1e6 1 1e4 1 0.5\npair_coeff 2 2 1e6 1 1e4 1 0.5\n",
+  expect_error(std::string(BASE) +
+                   "comm_modify vel yes\npair_style gran/fazekas/history\n"
+                   "pair_coeff 1 1 1e6 1 1e4 1 0.5\npair_coeff 2 2 1e6 1 1e4 1 0.5\n",
                "run 0", "coefficients for types 1 2 are not set");
   // atom style without radius/omega
   expect_error("units si\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
-               "create_atoms 1 single 0.5 0.5 0.5\nmass 1 1\ncomm_modify vel yes\n" + ok,
+               "create_atoms 1 single 0.5 0.5 0.5\nmass 1 1\ncomm_modify vel yes\n" +
+                   ok,
                "run 0", "requires atom attributes radius, rmass and omega");
 }
 
@@ -78,7 +83,8 @@ TEST(ContactErrors, SubModels)
                "normal model fazekas: kn must be > 0 and gn >= 0");
   expect_error(p, "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas 1e4 1 -0.5",
                "tangential model fazekas: kt must be > 0, gt >= 0 and mu >= 0");
-  expect_error(p, "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas/literal 1e4 -1 0.5",
+  expect_error(p,
+               "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas/literal 1e4 -1 0.5",
                "tangential model fazekas/literal");
   expect_error(p, "pair_coeff * * hertz 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5",
                "damping model fazekas requires normal model fazekas, not hertz");

@@ -43,12 +43,16 @@ void setup(Lmp &l, const std::string &style, const std::string &newton, const st
   // the /omp style on two threads: per-thread force arrays are reduced
   if (style.find("/omp") != std::string::npos) l.cmd("package omp 2");
   l.cmd("units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
-        "comm_modify vel yes\nnewton " + newton + "\nprocessors " + procs + "\n"
+        "comm_modify vel yes\nnewton " +
+        newton + "\nprocessors " + procs +
+        "\n"
         "region box block 0 0.0066 0 0.0066 0 0.0066\ncreate_box 1 box\n"
         "lattice sc 0.00089\nregion blk block 0.5 6.5 0.5 6.5 0.5 6.5\n"
-        "create_atoms 1 region blk\nreset_atoms id sort yes\nset type 1 diameter 0.9e-3\nset type 1 density 7500\n"
+        "create_atoms 1 region blk\nreset_atoms id sort yes\nset type 1 diameter 0.9e-3\nset type "
+        "1 density 7500\n"
         "velocity all create 1e-12 4711 loop geom\nvelocity all set 0.01 -0.02 0.03 sum yes\n"
-        "set type 1 omega 30 -20 10\n" + pair_lines(style) + "\n" + WALLS +
+        "set type 1 omega 30 -20 10\n" +
+        pair_lines(style) + "\n" + WALLS +
         "fix nve all nve/sphere\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n"
         "timestep 1e-6\nthermo 100");
 }
@@ -114,8 +118,8 @@ TEST_P(Invariance, RanksAndNewton)
     double diff = 0.0;
     if (membrane_testing::rank() == 0) diff = state_diff(ref, got);
     MPI_Bcast(&diff, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    EXPECT_LT(diff, TOL) << style << " newton " << newton << " on "
-                         << membrane_testing::nranks() << " ranks";
+    EXPECT_LT(diff, TOL) << style << " newton " << newton << " on " << membrane_testing::nranks()
+                         << " ranks";
   }
 }
 

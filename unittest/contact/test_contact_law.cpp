@@ -3,8 +3,8 @@
 // stable dashpot, against hand-computed values.
 #include "membrane_contact.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace LAMMPS_NS::MembraneContact;
 
@@ -13,7 +13,8 @@ TEST(ContactLaw, NormalForceIsHertzPlusBrilliantovDamping)
   const double kn = 1e6, gn = 1.0, d = 5.5e-7;
   EXPECT_DOUBLE_EQ(normal_force(kn, 0.0, d, 0.0), kn * std::pow(d, 1.5));
   // approaching (vn < 0) damping is repulsive, separating it reduces F_n
-  EXPECT_DOUBLE_EQ(normal_force(kn, gn, d, -0.01), kn * std::pow(d, 1.5) + gn * std::sqrt(d) * 0.01);
+  EXPECT_DOUBLE_EQ(normal_force(kn, gn, d, -0.01),
+                   kn * std::pow(d, 1.5) + gn * std::sqrt(d) * 0.01);
   EXPECT_DOUBLE_EQ(normal_force(kn, gn, d, 0.01), kn * std::pow(d, 1.5) - gn * std::sqrt(d) * 0.01);
 }
 

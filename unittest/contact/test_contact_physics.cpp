@@ -58,17 +58,32 @@ std::string coeff_line(const std::string &types, const std::string &coeffs,
 
 std::string law_pair(const std::string &coeffs, const std::string &style)
 {
-  std::string ps = style == "pair"       ? "gran/fazekas/history"
-      : style == "pair_literal"          ? "gran/fazekas/history tdamp literal"
-                                         : "granular";
+  std::string ps = style == "pair" ? "gran/fazekas/history"
+      : style == "pair_literal"    ? "gran/fazekas/history tdamp literal"
+                                   : "granular";
   return "pair_style " + ps + "\n" + coeff_line("* *", coeffs, style);
 }
 
-double *xof(Lmp &l, int tag) { return l.lmp->atom->x[l.lmp->atom->map(tag)]; }
-double *vof(Lmp &l, int tag) { return l.lmp->atom->v[l.lmp->atom->map(tag)]; }
-double *fof(Lmp &l, int tag) { return l.lmp->atom->f[l.lmp->atom->map(tag)]; }
-double *wof(Lmp &l, int tag) { return l.lmp->atom->omega[l.lmp->atom->map(tag)]; }
-double *tqof(Lmp &l, int tag) { return l.lmp->atom->torque[l.lmp->atom->map(tag)]; }
+double *xof(Lmp &l, int tag)
+{
+  return l.lmp->atom->x[l.lmp->atom->map(tag)];
+}
+double *vof(Lmp &l, int tag)
+{
+  return l.lmp->atom->v[l.lmp->atom->map(tag)];
+}
+double *fof(Lmp &l, int tag)
+{
+  return l.lmp->atom->f[l.lmp->atom->map(tag)];
+}
+double *wof(Lmp &l, int tag)
+{
+  return l.lmp->atom->omega[l.lmp->atom->map(tag)];
+}
+double *tqof(Lmp &l, int tag)
+{
+  return l.lmp->atom->torque[l.lmp->atom->map(tag)];
+}
 
 // integral_0^1 du / sqrt(1 - u^(5/2)) = sqrt(pi) Gamma(7/5) / Gamma(9/10)
 const double HERTZ_I = std::sqrt(PI) * std::tgamma(1.4) / std::tgamma(0.9);
@@ -88,8 +103,10 @@ Collision head_on(const std::string &coeffs, double v0, double dt, bool wall)
     std::string kn, gn, kt, gt, mu;
     in >> kn >> gn >> kt >> gt >> mu;
     l.cmd("create_atoms 1 single 0 0 " + num(R) + " units box");
-    l.cmd("fix w all wall/gran granular fazekas " + kn + " " + gn + " damping fazekas "
-          "tangential fazekas " + kt + " " + gt + " " + mu + " zplane 0 NULL");
+    l.cmd("fix w all wall/gran granular fazekas " + kn + " " + gn +
+          " damping fazekas "
+          "tangential fazekas " +
+          kt + " " + gt + " " + mu + " zplane 0 NULL");
   } else {
     l.cmd("create_atoms 1 single 0 0 " + num(-R) + " units box");
     l.cmd("create_atoms 1 single 0 0 " + num(R) + " units box");
@@ -304,7 +321,8 @@ TEST(ContactPhysics, RigidRotationTurnsTangentialForce)
     // torques on both spheres: -(n x fs)(R - delta/2), equal for equal radii
     const double *t1 = tqof(l, 1), *t2 = tqof(l, 2);
     EXPECT_NEAR(t1[2], t2[2], 1e-12 * std::abs(t1[2])) << kind;
-    EXPECT_NEAR(std::abs(t1[2]), KT * 10 * 1e-3 * 1e-6 * (R - 0.5 * delta0), 1e-9 * std::abs(t1[2]));
+    EXPECT_NEAR(std::abs(t1[2]), KT * 10 * 1e-3 * 1e-6 * (R - 0.5 * delta0),
+                1e-9 * std::abs(t1[2]));
   }
 }
 
@@ -316,8 +334,8 @@ std::vector<std::vector<double>> dense_run(const std::string &style, const std::
   Lmp l(MPI_COMM_SELF);
   l.cmd("variable newton_pair index " + newton);
   l.cmd(std::string("variable input_dir index ") + MEMBRANE_SOURCE_DIR + "/unittest/force-styles");
-  l.lmp->input->file((std::string(MEMBRANE_SOURCE_DIR) +
-                      "/unittest/force-styles/in.membrane-granular").c_str());
+  l.lmp->input->file(
+      (std::string(MEMBRANE_SOURCE_DIR) + "/unittest/force-styles/in.membrane-granular").c_str());
   l.cmd(law_pair("1e6 1 1e4 1 0.5", style));
   l.cmd(coeff_line("1 2", "1e6 2 1e4 1 0.3", style));
   l.cmd("fix nve all nve/sphere\nrun " + std::to_string(nsteps) + " post no");
@@ -337,8 +355,7 @@ TEST(ContactPhysics, PairStyleEqualsGranularSubModels)
     for (int q = 0; q < 5; q++) {
       const double scale = membrane_testing::max_abs(a[q]);
       ASSERT_GT(scale, 0.0) << names[q];
-      EXPECT_LE(membrane_testing::max_abs_diff(a[q], b[q]), 1e-12 * scale)
-          << names[q] << variant;
+      EXPECT_LE(membrane_testing::max_abs_diff(a[q], b[q]), 1e-12 * scale) << names[q] << variant;
     }
   }
 }
@@ -349,7 +366,8 @@ TEST(ContactPhysics, StableDashpotAtTheMembraneDoesNotReverse)
   // frozen grain with F = 1e-4 N and sliding at 1 cm/s: gt dt / m_eff = 19
   for (std::string mode : {"stable", "literal"}) {
     Lmp l(MPI_COMM_SELF);
-    l.cmd(scene("pair_style gran/fazekas/history tdamp " + mode + "\npair_coeff * * 1e6 1 1e4 1 0.5"));
+    l.cmd(scene("pair_style gran/fazekas/history tdamp " + mode +
+                "\npair_coeff * * 1e6 1 1e4 1 0.5"));
     const double F = 1e-4, delta0 = std::pow(F / KN, 2.0 / 3.0);
     l.cmd("create_atoms 2 single " + num(R + 0.5e-3 - delta0) + " 0 0 units box");
     l.cmd("create_atoms 1 single 0 0 0 units box");
@@ -407,13 +425,13 @@ TEST(ContactPhysics, SingleForComputePairLocal)
   ASSERT_NEAR(fof(l, 1)[0], ft, 1e-12 * fn);
   // evaluate twice: single() must not change the history
   for (int rep = 0; rep < 2; rep++) {
-    EXPECT_NEAR(l.var("c_fsum[1]"), fn, 1e-12 * fn);                  // force = F_n
+    EXPECT_NEAR(l.var("c_fsum[1]"), fn, 1e-12 * fn);    // force = F_n
     // F_t,x on atom i of the pair (the neighbor list decides which is i)
     EXPECT_NEAR(std::abs(l.var("c_fsum[2]")), std::abs(ft), 1e-12 * fn);
-    EXPECT_NEAR(std::abs(l.var("c_fsum[3]")), 0.0, 1e-15 * fn);       // F_t,y
-    EXPECT_NEAR(l.var("c_fsum[5]"), std::abs(ft), 1e-12 * fn);        // |F_t|
-    EXPECT_NEAR(l.var("c_fsum[6]"), fn, 1e-12 * fn);                  // F_n
-    EXPECT_NEAR(l.var("c_fsum[7]"), delta0, 1e-12 * delta0);          // overlap
+    EXPECT_NEAR(std::abs(l.var("c_fsum[3]")), 0.0, 1e-15 * fn);    // F_t,y
+    EXPECT_NEAR(l.var("c_fsum[5]"), std::abs(ft), 1e-12 * fn);     // |F_t|
+    EXPECT_NEAR(l.var("c_fsum[6]"), fn, 1e-12 * fn);               // F_n
+    EXPECT_NEAR(l.var("c_fsum[7]"), delta0, 1e-12 * delta0);       // overlap
   }
   EXPECT_NEAR(fof(l, 1)[0], ft, 1e-12 * fn);
 }

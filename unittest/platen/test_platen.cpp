@@ -629,8 +629,8 @@ TEST(PlatenSeal, RingFollowsTheTiltingPlane)
       const int i = 3 * (60 + k);
       const double rx = x[i] - 1e-4, ry = x[i + 1] + 2e-4, h = ux * rx + uy * ry;
       maxerrz = std::max(maxerrz, std::abs(x[i + 2] - (zp - h / uz)));
-      maxerrv =
-          std::max(maxerrv, std::abs(v[i + 2] - (vp - (dux * rx + duy * ry) / uz + h * duz / (uz * uz))));
+      maxerrv = std::max(
+          maxerrv, std::abs(v[i + 2] - (vp - (dux * rx + duy * ry) / uz + h * duz / (uz * uz))));
       maxerrxy = std::max(maxerrxy, std::abs(x[i] - (x0[i] + 0.01 * t)));
       maxerrxy = std::max(maxerrxy, std::abs(x[i + 1] - (x0[i + 1] - 0.02 * t)));
     }

@@ -45,9 +45,8 @@ std::string scene(double L = 0.02, const std::string &extra = "")
 
 std::string sphere(double x, double y, double z, double d = 2 * R)
 {
-  return "create_atoms 1 single " + num(x) + " " + num(y) + " " + num(z) +
-      " units box\nset atom " + "$(count(all))" + " diameter " + num(d) + " density " + num(RHO) +
-      "\n";
+  return "create_atoms 1 single " + num(x) + " " + num(y) + " " + num(z) + " units box\nset atom " +
+      "$(count(all))" + " diameter " + num(d) + " density " + num(RHO) + "\n";
 }
 
 // the law of the package; the energies are tallied for it (the dissipation
@@ -177,8 +176,8 @@ TEST(PlatenEnergy, SlidingDissipatesMuFnDistance)
   // the balance with gravity's potential m g z: the sphere's kinetic
   // energy goes into dissipation (the normal contact hardly moves)
   auto etot = [&l, g]() {
-    return 0.5 * MASS * l.var("vx[1]^2+vy[1]^2+vz[1]^2") + l.var("f_bot[22]") +
-        l.var("f_bot[23]") + MASS * g * l.var("z[1]");
+    return 0.5 * MASS * l.var("vx[1]^2+vy[1]^2+vz[1]^2") + l.var("f_bot[22]") + l.var("f_bot[23]") +
+        MASS * g * l.var("z[1]");
   };
   const double e0 = etot();
   l.cmd("run 10000");
@@ -256,8 +255,7 @@ TEST(PlatenEnergy, ForcePlatenWorkBalances)
 // minus the contacts' z force, plus what changes 1/2 M vz^2
 TEST(PlatenEnergy, VelocityPlatenWorkBalances)
 {
-  const std::string top =
-      "fix top all platen hi " + num(R) + " mass 1e-5 mode velocity v_ramp";
+  const std::string top = "fix top all platen hi " + num(R) + " mass 1e-5 mode velocity v_ramp";
   const std::string ramp = "variable ramp equal -0.005*((time<2e-4)*time/2e-4+(time>=2e-4))";
   const auto a = squeeze(top, law(20.0, 5.0, 0.5), 1e-7, 1e-3, ramp);
   const auto b = squeeze(top, law(20.0, 5.0, 0.5), 5e-8, 1e-3, ramp);
@@ -275,8 +273,8 @@ TEST(PlatenEnergy, VelocityPlatenWorkBalances)
 // the half-step velocity, the lever arms' term delta omega x n): first order
 TEST(PlatenEnergy, TiltingPlatenWorkBalances)
 {
-  const std::string top = "fix top all platen hi " + num(R) +
-      " mass 1e-5 inertia 1e-9 mode force -2e-5 tilt free";
+  const std::string top =
+      "fix top all platen hi " + num(R) + " mass 1e-5 inertia 1e-9 mode force -2e-5 tilt free";
   const auto a = squeeze(top, law(0.0, 0.0, 0.0), 1e-7, 2e-3);
   const auto b = squeeze(top, law(0.0, 0.0, 0.0), 5e-8, 2e-3);
   EXPECT_GT(a.rot_ke, 1e-3 * a.platen_ke);    // it did turn
@@ -317,8 +315,8 @@ double seal_balance(double K, double dt, double &w24)
   l.cmd("fix g ring gravity " + num(g) + " vector 0 0 -1");
   if (K > 0.0) l.cmd("fix spr ring spring/self " + num(K) + " z");
   l.cmd("variable ramp equal -0.02*sin(time/2e-4)");
-  l.cmd("fix top grain platen hi " + num(ztop) + " mode velocity v_ramp granular " +
-        law(0, 0, 0) + " seal ring");
+  l.cmd("fix top grain platen hi " + num(ztop) + " mode velocity v_ramp granular " + law(0, 0, 0) +
+        " seal ring");
   l.cmd("compute k ring ke\nvariable zs equal z[2]+z[3]+z[4]+z[5]");
   const double m = RHO * 4.0 / 3.0 * PI * std::pow(0.5 * R, 3);
   const std::string uspr = K > 0.0 ? "f_spr" : "0";
@@ -386,7 +384,8 @@ std::vector<double> energies(Lmp &l)
 {
   std::vector<double> e;
   for (const char *f : {"top", "bot"})
-    for (int k = 20; k <= 24; k++) e.push_back(l.var("f_" + std::string(f) + "[" + std::to_string(k) + "]"));
+    for (int k = 20; k <= 24; k++)
+      e.push_back(l.var("f_" + std::string(f) + "[" + std::to_string(k) + "]"));
   return e;
 }
 
