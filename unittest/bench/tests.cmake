@@ -1,0 +1,7 @@
+# The benchmarks' scene helpers (bench/triaxial_scene.py, bench/accuracy):
+# a prepared sample's compressions get its scale, stored runs are reused,
+# the accuracy plan lists every run once (no LAMMPS; about 1 s).
+membrane_add_lmp_test(bench_scene
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/bench/test_bench_scene.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/bench
+  PASS_REGEX "Ran 4 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "bench" TIMEOUT 120)
