@@ -42,6 +42,8 @@ action gran_sub_mod_fazekas.cpp granular_model.h
 action gran_sub_mod_fazekas.h granular_model.h
 action fix_platen.cpp granular_model.h
 action fix_platen.h granular_model.h
+action compute_membrane_outside.cpp granular_model.h
+action compute_membrane_outside.h granular_model.h
 
 # needs GRANULAR and OPENMP
 if (test $mode = 0 || test -e ../pair_gran_hooke_history.h) then

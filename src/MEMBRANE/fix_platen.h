@@ -48,6 +48,14 @@ class FixPlaten : public Fix {
   int modify_param(int, char **) override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  // the plane of the platen: its pivot and its unit normal into the sample
+  void plane(double *point, double *n) const
+  {
+    point[0] = x0;
+    point[1] = y0;
+    point[2] = zp;
+    for (int k = 0; k < 3; k++) n[k] = normal[k];
+  }
 
   void write_restart(FILE *) override;
   void restart(char *) override;

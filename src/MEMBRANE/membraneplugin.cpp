@@ -20,6 +20,7 @@
 #include "version.h"
 
 #include "bond_membrane.h"
+#include "compute_membrane_outside.h"
 #include "fix_membrane_pressure.h"
 #include "fix_platen.h"
 #include "pair_gran_fazekas_history.h"
@@ -31,7 +32,7 @@ template <class T> void *create_style(void *lmp)
 {
   return (void *) new T((LAMMPS *) lmp);
 }
-template <class T> void *create_fix(void *lmp, int narg, char **arg)
+template <class T> void *create_with_args(void *lmp, int narg, char **arg)
 {
   return (void *) new T((LAMMPS *) lmp, narg, arg);
 }
@@ -48,8 +49,10 @@ const Entry entries[] = {
     {"bond", "membrane", "MEMBRANE zero-rest-length damped spring", &create_style<BondMembrane>,
      nullptr},
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
-     &create_fix<FixMembranePressure>},
-    {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_fix<FixPlaten>},
+     &create_with_args<FixMembranePressure>},
+    {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_with_args<FixPlaten>},
+    {"compute", "membrane/outside", "MEMBRANE grains outside the membrane and platens", nullptr,
+     &create_with_args<ComputeMembraneOutside>},
 };
 }    // namespace
 

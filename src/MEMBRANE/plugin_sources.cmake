@@ -4,4 +4,5 @@ set(MEMBRANE_PLUGIN_STYLE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bond_membrane.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_pressure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_platen.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/compute_membrane_outside.cpp
 )

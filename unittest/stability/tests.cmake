@@ -24,3 +24,21 @@ membrane_add_lmp_test(stability_guard_nan
   COMMAND ${LMP} -var case nan ${_guard_args} WORKING_DIRECTORY ${_guard_dir}
   PASS_REGEX "ERROR: Fix halt condition for fix-id guard_nan met on step|ERROR.*Non-numeric atom coords"
   FAIL_REGEX "GUARD_TEST done|Lost atoms" LABELS stability TIMEOUT 120)
+# compute membrane/outside (grains beyond the node ring or a platen plane) on
+# six grains of known position, 1 and 2 ranks; and its ERRORs
+foreach(_np 1 2)
+  membrane_add_lmp_test(stability_outside_np${_np}
+    COMMAND ${MPIEXEC_BIN} -n ${_np} ${LMP} -var pdir ${CMAKE_SOURCE_DIR}/potentials -in in.outside_test -log none -echo none
+    WORKING_DIRECTORY ${_guard_dir}
+    PASS_REGEX "OUTSIDE_TEST count 3 rmax 0.0035" FAIL_REGEX "ERROR" LABELS stability TIMEOUT 120)
+endforeach()
+foreach(_case nofix notplaten nogroup emptygroup)
+  set(_msg_nofix "platen fix ID nosuchfix does not exist")
+  set(_msg_notplaten "fix nve is a fix nve, not a fix platen")
+  set(_msg_nogroup "node group nosuchgroup does not exist")
+  set(_msg_emptygroup "node group none has no atoms")
+  membrane_add_lmp_test(stability_outside_error_${_case}
+    COMMAND ${LMP} -var case ${_case} -var pdir ${CMAKE_SOURCE_DIR}/potentials -in in.outside_test -log none -echo none
+    WORKING_DIRECTORY ${_guard_dir}
+    PASS_REGEX "ERROR: Compute membrane/outside: ${_msg_${_case}}" LABELS stability TIMEOUT 120)
+endforeach()
