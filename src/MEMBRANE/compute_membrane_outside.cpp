@@ -26,7 +26,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -73,7 +72,7 @@ void ComputeMembraneOutside::init()
     if (!f)
       error->all(FLERR, "Compute membrane/outside: platen fix ID {} does not exist", idplaten[k]);
     platen[k] = dynamic_cast<FixPlaten *>(f);
-    if (!platen[k] || strcmp(f->style, "platen") != 0)
+    if (!platen[k])
       error->all(FLERR, "Compute membrane/outside: fix {} is a fix {}, not a fix platen",
                  idplaten[k], f->style);
   }
