@@ -227,9 +227,12 @@ QUICK6 = dict(acc_strain=0.05, acc_dt_ref=0.25e-6, acc_ens_seeds=[1, 2, 3], acc_
               acc_dts=[0.5e-6, 1e-6, 1.5e-6, 2e-6, 2.5e-6, 3e-6, 4e-6, 5e-6, 6e-6, 8e-6],
               acc_skins=[0.1e-3, 0.4e-3], acc_skin_dt=2e-6)
 QUICK6.update(stab_strain=0.02, stab_dts=[1e-6, 2e-6], stab_past_limit=[6e-6, 12e-6],
-              skip_chunk=500, skip_rounds=8, prof_steps=6000, sc_warm=100, sc_steps=300, sc_reps=2)
-FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], stab_strain=0.05, skip_rounds=16,
-             sc_steps=1000, sc_reps=3)
+              skip_chunk=500, skip_rounds=8, prof_steps=6000, sc_warm=100, sc_steps=300, sc_reps=2, sc_dt=2e-6)
+# the small sample's ensemble is the 1e-4 m/s one only: the runs with smaller
+# perturbations (1e-6, 1e-9 m/s; what they show is in the quick set) would
+# add six compressions at dt_ref, 2 h of CPU time
+FULL6 = dict(QUICK6, scale="small", acc_strain=0.08, acc_ens_seeds=[1, 2, 3, 4, 5], acc_pert_tight=None,
+             acc_tiny=False, stab_strain=0.05, skip_rounds=16, sc_steps=1000, sc_reps=3)
 
 
 def summary_accuracy(r, summary):
@@ -261,6 +264,9 @@ def main():
     ap.add_argument("--fresh", action="store_true", help="rerun the triaxial compressions stored in bench/build")
     ap.add_argument("--jobs", type=int, default=1,
                     help="accuracy: run this many compressions at a time (each on one core)")
+    ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
+                    help="scaling: a prepared paper-scale sample (prep.restart, prep.vars) for the real "
+                    "scene (in.run); the projection is made from it when it is there")
     a = ap.parse_args()
     if a.fresh:
         os.environ["BENCH_FRESH"] = "1"
@@ -365,15 +371,31 @@ def main():
         r = bench_scaling.run(c6, data, hybrid(data), mem, ztop, R)
         prep_steps = 4 * 98000
         r["projection"] = bench_scaling.project(r, 1.0, prep_steps)
+        pp = a.paper_prep
+        if all(os.path.isfile(os.path.join(pp, f)) for f in ("prep.restart", "prep.vars")):
+            print("scaling benchmark: the real scene, in.run from %s ..." % pp, flush=True)
+            sc = bench_scaling.run_scene(c6, pp)
+            sc["projection"] = bench_scaling.project(sc, 1.0, sc["prep_steps_at_1e-6"] or prep_steps)
+            r["scene"] = sc
+            r["projection_synthetic"] = r["projection"]
+            r["projection"] = sc["projection"]
+            r["projection_from"] = "scene: " + sc["scene"]
+        else:
+            r["projection_from"] = "the synthetic scene (no prepared paper-scale sample in %s)" % pp
         r.update(meta)
         write_json("scaling%s.json" % cfg["sfx"], r)
         bench_scaling.plot(r, os.path.join(RESULTS, "scaling%s.png" % cfg["sfx"]))
-        for n, v in r["configs"].items():
-            x = v["speedup_vs_1rank"]
-            summary.append(("scaling: %s speed-up vs 1 rank (%d atoms)" % (n, r["atoms"]),
-                            "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), ""))
-            summary.append(("scaling: %s Pair/Bond/Neigh/Comm/Modify %%" % n,
-                            "/".join("%.0f" % v["breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Comm", "Modify")), ""))
+        for lab, rr in (("synthetic", r), ("in.run", r.get("scene"))):
+            if not rr:
+                continue
+            for n, v in rr["configs"].items():
+                x = v["speedup_vs_1rank"]
+                summary.append(("scaling (%s): %s speed-up vs 1 rank (%d atoms)" % (lab, n, rr["atoms"]),
+                                "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), ""))
+                summary.append(("scaling (%s): %s ms/step, Pair/Bond/Neigh/Comm/Modify %%" % (lab, n),
+                                "%.1f; " % v["ms_per_step"]["median"] +
+                                "/".join("%.0f" % v["breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Comm", "Modify")), ""))
+        summary.append(("scaling: projection from", r["projection_from"], ""))
         for dt, t in r["projection"]["totals_h"].items():
             summary.append(("scaling: projected a-d + preparation, dt %s (h): here 2 cores / cluster %d ranks"
                             % (dt, r["projection"]["cluster_ranks"]),

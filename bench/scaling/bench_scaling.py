@@ -1,6 +1,11 @@
 """Scaling and cost breakdown at the paper's scale (issue 6, part 4).
 
-Scene: bench/membrane/in.membrane_cost variant B, the paper-size membrane
+Scenes: (1) when a prepared paper-scale sample is there (run_all.py
+--paper-prep, default examples/triaxial/out-paper: prep.restart and
+prep.vars from `run.sh paper` or `background.sh paper`), the real one:
+examples/triaxial/in.run, run (a), from that sample, at dt sc_dt, one
+segment of sc_steps steps of warm-up and one timed; the projection is made
+from it.  (2) Always: bench/membrane/in.membrane_cost variant B, the paper-size membrane
 scene of the benchmarks (grains cut from the 27,000-grain periodic packing
 into R = 10.5 mm, H = 46 mm: ~24,000 grains; 138 x 104 membrane nodes,
 bond_style membrane, fix membrane/pressure 500 Pa, two fix platen, the
@@ -27,11 +32,11 @@ Projection model (written down; the efficiencies are assumptions):
   The measured 2-rank and 1 x 2-thread speed-ups are reported.  Open MPI
   binds each mpirun's ranks to cores 0 (and 1); benchlib turns that off
   (jobs started side by side shared core 0)."""
-import os, sys
+import os, shutil, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import BUILD, lammps, parse_runs, stats  # noqa: E402
+from benchlib import BUILD, ROOT, lammps, parse_runs, stats  # noqa: E402
 
 CONFIGS = [("1 rank", dict(np=1, nthreads=1, extra=None)),
            ("2 ranks", dict(np=2, nthreads=1, extra=None)),
@@ -52,9 +57,17 @@ def run(cfg, data, hdata, mem, ztop, R, log=print):
             r = [x for x in parse_runs(lg) if x["label"] == "B"][0]
             runs[name].append(r)
             log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"], r.get("cpu_percent", 0)))
+    res = summarize(runs, cfg)
+    res.update({"warmup": cfg["sc_warm"], "commands": cmds})
+    return res
+
+
+def summarize(runs, cfg):
+    """per configuration: loop time, ms per step, speed-up against 1 rank
+    (repetition by repetition), %CPU, LAMMPS's breakdown"""
     one = runs["1 rank"]
-    res = {"atoms": one[0]["atoms"], "steps": one[0]["steps"], "warmup": cfg["sc_warm"], "repetitions": cfg["sc_reps"],
-           "definitions": __doc__, "commands": cmds, "configs": {}}
+    res = {"atoms": one[0]["atoms"], "steps": one[0]["steps"], "repetitions": cfg["sc_reps"],
+           "definitions": __doc__, "configs": {}}
     for name, _ in CONFIGS:
         rs = runs[name]
         res["configs"][name] = {
@@ -68,7 +81,54 @@ def run(cfg, data, hdata, mem, ztop, R, log=print):
     return res
 
 
-def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000):
+def prepared_vars(prepared):
+    """the variables in.prepare wrote (prep.vars) as a dict of floats"""
+    out = {}
+    for line in open(os.path.join(prepared, "prep.vars")):
+        w = line.split()
+        if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+            out[w[1]] = float(w[3])
+    return out
+
+
+def run_scene(cfg, prepared, log=print):
+    """the real scene: examples/triaxial/in.run (run a, guard, seal, curve,
+    fix balance) from a prepared paper-scale sample (PREPARED/prep.restart,
+    PREPARED/prep.vars), at dt sc_dt, in segments of sc_steps steps: one
+    segment of warm-up, one timed; the same configurations, interleaved"""
+    tri = os.path.join(os.path.dirname(os.path.dirname(HERE)), "examples", "triaxial")
+    pv = prepared_vars(prepared)
+    dt, u0 = cfg["sc_dt"], 1e-2
+    dstrain = cfg["sc_steps"] * u0 * dt / pv["H0"]
+    runs = {c: [] for c, _ in CONFIGS}
+    cmds = {}
+    for rep in range(cfg["sc_reps"]):
+        for name, kw in (CONFIGS if rep % 2 == 0 else CONFIGS[::-1]):
+            tag = "%s.%d" % (name.replace(" ", "_"), rep)
+            out = os.path.join(BUILD, "scaling-scene." + tag)
+            if os.path.isdir(out):
+                shutil.rmtree(out)
+            os.makedirs(out)
+            shutil.copy(os.path.join(prepared, "prep.vars"), out)
+            os.symlink(os.path.abspath(os.path.join(prepared, "prep.restart")), os.path.join(out, "prep.restart"))
+            lg = os.path.join(out, "log.run_a")
+            cmd, _ = lammps(os.path.join(tri, "in.run"), lg, cwd=tri, variables={
+                "scale": "paper", "run": "a", "out": out, "dt": dt, "dstrain": "%.10g" % dstrain,
+                "strain_max": "%.10g" % (2 * dstrain), "dump_every": 1000}, **kw)
+            cmds[name] = "cd examples/triaxial && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") + \
+                cmd.replace(ROOT + "/", "")
+            r = parse_runs(lg)[-1]
+            runs[name].append(r)
+            log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
+                                                                             r.get("cpu_percent", 0)))
+            shutil.rmtree(out)
+    res = summarize(runs, cfg)
+    res.update({"scene": "examples/triaxial/in.run, run a, from %s/prep.restart" % os.path.relpath(prepared, ROOT),
+                "dt": dt, "commands": cmds, "prep_steps_at_1e-6": pv.get("prepsteps")})
+    return res
+
+
+def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6, 3e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000):
     """projection of the four paper-scale runs and the preparation (model in
     the module's docstring); returns the table.  The 2-core efficiency is the
     measured 2-rank speed-up / 2 when that is above 1 (a machine that let the
@@ -107,19 +167,21 @@ def plot(res, path):
     from benchlib import plt
     p = plt()
     fig, axs = p.subplots(1, 2, figsize=(10, 4))
-    names = list(res["configs"])
+    src = res.get("scene") or res    # the real scene's breakdown when it was measured
+    names = list(src["configs"])
     bottom = [0.0] * len(names)
-    ref = res["configs"]["1 rank"]["loop_s"]["median"]
+    ref = src["configs"]["1 rank"]["loop_s"]["median"]
     for k in SECTIONS:
-        vals = [res["configs"][n]["breakdown_s"][k]["median"] / ref for n in names]
+        vals = [src["configs"][n]["breakdown_s"][k]["median"] / ref for n in names]
         axs[0].bar(names, vals, bottom=bottom, label=k)
         bottom = [b + v for b, v in zip(bottom, vals)]
     axs[0].set_ylabel("time / 1-rank loop time (median)")
-    axs[0].set_title("%d atoms, %d steps: breakdown" % (res["atoms"], res["steps"]), fontsize=9)
+    axs[0].set_title("%s, %d atoms, %d steps: breakdown" % ("in.run" if src is not res else "synthetic scene",
+                                                              src["atoms"], src["steps"]), fontsize=9)
     axs[0].legend(fontsize=7)
     pr = res.get("projection")
     if pr:
-        for j, (dt, mk) in enumerate(((1e-6, "o"), (2e-6, "s"))):
+        for j, (dt, mk) in enumerate(((1e-6, "o"), (2e-6, "s"), (3e-6, "^"))):
             rows = [r for r in pr["rows"] if r["dt"] == dt]
             x = range(len(rows))
             axs[1].plot(x, [r["here_1core_h"] for r in rows], mk + ":", label="here, 1 core, dt %g" % dt)
