@@ -189,7 +189,10 @@ void FixMembranePressure::init()
   if (nfacets == 0)
     error->all(FLERR,
                "Fix membrane/pressure {} has no facets (pressure fix without its topology): read "
-               "them with 'read_data FILE add append fix {} facets Facets'",
+               "them with 'read_data FILE add append fix {} facets Facets'; after read_restart, "
+               "define the fix before balance, displace_atoms or any other command that moves "
+               "atoms between processors (they discard a restart's per-atom data of fixes not "
+               "yet defined)",
                id, id);
 
   // every facet must be stored with the atom that is its first node

@@ -113,6 +113,34 @@ TEST(MembraneErrors, PressureFixWithoutTopology)
                "Fix membrane/pressure press has no facets \\(pressure fix without its topology\\)");
 }
 
+// a command that moves atoms between processors (here balance, whose init
+// discards the restart's per-atom data of fixes not yet defined) between
+// read_restart and the fix's definition leaves the fix without facets: the
+// error says so
+TEST(MembraneErrors, FacetsDiscardedBeforeTheFixIsDefined)
+{
+  Mesh m = triangle();
+  write_data(path("err-balance.data"), m, DBOX);
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("err-balance.data"), "500.0"));
+    l.cmd("run 0 post no");
+    l.cmd("write_restart " + path("err-balance.restart"));
+  }
+  Lmp l(MPI_COMM_SELF);
+  l.cmd("read_restart " + path("err-balance.restart"));
+  l.cmd("balance 1.0 x uniform");
+  expect_error(l, {"fix press all membrane/pressure 500.0", "run 0"},
+               "Fix membrane/pressure press has no facets .*after read_restart, define the fix "
+               "before balance, displace_atoms or any other command that moves atoms");
+  // defined before the balance command, the fix keeps its facets
+  Lmp l2(MPI_COMM_SELF);
+  l2.cmd("read_restart " + path("err-balance.restart"));
+  l2.cmd("fix press all membrane/pressure 500.0");
+  l2.cmd("balance 1.0 x uniform");
+  l2.cmd("run 0 post no");
+}
+
 TEST(MembraneErrors, BondStyleNeedsGhostVelocities)
 {
   Mesh m = triangle();
