@@ -375,7 +375,7 @@ def main():
         if all(os.path.isfile(os.path.join(pp, f)) for f in ("prep.restart", "prep.vars")):
             print("scaling benchmark: the real scene, in.run from %s ..." % pp, flush=True)
             sc = bench_scaling.run_scene(c6, pp)
-            sc["projection"] = bench_scaling.project(sc, 1.0, sc["prep_steps_at_1e-6"] or prep_steps)
+            sc["projection"] = bench_scaling.project(sc, 1.0, sc["prep_steps_at_1e-6"] or prep_steps, H0=sc["H0_m"])
             r["scene"] = sc
             r["projection_synthetic"] = r["projection"]
             r["projection"] = sc["projection"]

@@ -124,16 +124,19 @@ def run_scene(cfg, prepared, log=print):
             shutil.rmtree(out)
     res = summarize(runs, cfg)
     res.update({"scene": "examples/triaxial/in.run, run a, from %s/prep.restart" % os.path.relpath(prepared, ROOT),
-                "dt": dt, "commands": cmds, "prep_steps_at_1e-6": pv.get("prepsteps")})
+                "dt": dt, "commands": cmds, "prep_steps_at_1e-6": pv.get("prepsteps"), "H0_m": pv["H0"]})
     return res
 
 
-def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6, 3e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000):
+def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6, 3e-6), e2=0.9, ecl=0.8, atoms_per_rank=2000,
+            H0=46e-3):
     """projection of the four paper-scale runs and the preparation (model in
     the module's docstring); returns the table.  The 2-core efficiency is the
     measured 2-rank speed-up / 2 when that is above 1 (a machine that let the
-    runs have both cores), else the assumed e2."""
-    H0, u0 = 46e-3, 1e-2
+    runs have both cores), else the assumed e2.  here_2cores_h: the measured
+    2-rank time per step (median) when it was measured, else the model
+    (here_2cores_model_h = 1-core time / (2 e2))."""
+    u0 = 1e-2
     one = res["configs"]["1 rank"]
     cpu = [l * c / 100.0 for l, c in zip(one["loop_s"]["values"], one["cpu_percent"])]
     t1 = min(cpu) / res["steps"] * modify_factor          # s of one core per step
@@ -143,18 +146,23 @@ def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6, 3e-6), e2=0.9, ecl=
     measured = S2["2 ranks"] > 1.0
     if measured:
         e2 = S2["2 ranks"] / 2
+    t2 = res["configs"]["2 ranks"]["ms_per_step"]["median"] * 1e-3 if measured else t1 / (2 * e2)
     rows = []
     for dt in dts:
         for run, u in (("a", u0), ("b", u0), ("c", 2 * u0), ("d", 2 * u0), ("prep", None)):
             steps = prep_steps * (1e-6 / dt) if run == "prep" else 0.25 * H0 / (u * dt)
             rows.append({"dt": dt, "run": run, "steps": steps,
-                         "here_1core_h": steps * t1 / 3600, "here_2cores_h": steps * t1 / (2 * e2) / 3600,
+                         "here_1core_h": steps * t1 / 3600, "here_2cores_h": steps * t2 / 3600,
+                         "here_2cores_model_h": steps * t1 / (2 * e2) / 3600,
                          "cluster_P": P, "cluster_h": steps * t1 / (P * ecl) / 3600})
     tot = {}
     for dt in dts:
         sel = [r for r in rows if r["dt"] == dt]
-        tot[str(dt)] = {k: sum(r[k] for r in sel) for k in ("here_1core_h", "here_2cores_h", "cluster_h")}
+        tot[str(dt)] = {k: sum(r[k] for r in sel) for k in ("here_1core_h", "here_2cores_h", "here_2cores_model_h",
+                                                              "cluster_h")}
     return {"t_step_1core_s": t1, "t_step_1core_from": "min over repetitions of loop time x %CPU / steps (1 rank)",
+            "t_step_2cores_s": t2, "t_step_2cores_from": "median 2-rank loop time / steps (measured)" if measured
+            else "model: t_step_1core / (2 x efficiency)", "H0_m": H0,
             "measured_speedup_2cores": S2,
             "efficiency_2cores": e2, "efficiency_2cores_from": "measured (2-rank speed-up / 2)" if measured
             else "assumed (the measured 2-rank speed-up was below 1: the machine was busy)",
