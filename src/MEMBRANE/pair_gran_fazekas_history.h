@@ -75,8 +75,12 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   // tally(i, j, fij, del, evdwl) does the energy/virial bookkeeping.  With
   // ENERGY, evdwl is the contact's stored energy (0 otherwise) and the loop
   // returns the energy its contacts dissipated in this step (each pair once
-  // over all ranks: half of a pair with a ghost when newton_pair is off)
-  template <bool ENERGY, class Tally>
+  // over all ranks: half of a pair with a ghost when newton_pair is off).
+  // NEWTON is newton_pair, a template argument like LAMMPS's /omp pair
+  // styles have it (with the special-bits branch below: pair time 0.93
+  // [0.72, 1.15] of the runtime test's, 16 interleaved segments, 13 of 16
+  // faster; bench/README.md)
+  template <bool ENERGY, bool NEWTON, class Tally>
   double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
   {
     const int update_history = update->setupflag ? 0 : 1;
@@ -86,7 +90,6 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
     const double *radius = atom->radius;
     const int *type = atom->type;
     const int nlocal = atom->nlocal;
-    const int newton_pair = force->newton_pair;
     const double *special_lj = force->special_lj;
     const int *ilist = list->ilist;
     const int *numneigh = list->numneigh;
@@ -116,9 +119,15 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
       for (int jj = 0; jj < jnum; jj++) {
         int j = jlist[jj];
-        const double factor_lj = special_lj[sbmask(j)];
-        j &= NEIGHMASK;
-        if (factor_lj == 0.0) continue;
+        // special bits only on bonded pairs whose factor is neither 0 nor 1
+        // (the neighbor list drops those with 0 and stores those with 1 without
+        // bits): the table is read for them alone
+        double factor_lj = 1.0;
+        if (j & ~NEIGHMASK) {
+          factor_lj = special_lj[sbmask(j)];
+          j &= NEIGHMASK;
+          if (factor_lj == 0.0) continue;
+        }
 
         del[0] = xtmp - x[j][0];
         del[1] = ytmp - x[j][1];
@@ -132,7 +141,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
             touch[jj] = 0;
             // the tangential spring's energy is lost with it
             if (ENERGY && update_history)
-              dissip += (newton_pair || j < nlocal ? 0.5 : 0.25) * ci[type[j]].kt *
+              dissip += (NEWTON || j < nlocal ? 0.5 : 0.25) * ci[type[j]].kt *
                   (history[0] * history[0] + history[1] * history[1] + history[2] * history[2]);
             for (int k = 0; k < NH; k++) history[k] = 0.0;
           }
@@ -148,7 +157,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr, ENERGY ? &en : nullptr);
         if (ENERGY) {
-          const double w = (newton_pair || j < nlocal) ? factor_lj : 0.5 * factor_lj;
+          const double w = (NEWTON || j < nlocal) ? factor_lj : 0.5 * factor_lj;
           dissip += w * en.dissipated;
           en.dissipated = 0.0;
           en.elastic *= factor_lj;
@@ -165,7 +174,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         ti[0] += tori[0];
         ti[1] += tori[1];
         ti[2] += tori[2];
-        if (newton_pair || j < nlocal) {
+        if (NEWTON || j < nlocal) {
           f[j][0] -= fij[0];
           f[j][1] -= fij[1];
           f[j][2] -= fij[2];
@@ -191,12 +200,16 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   double compute_loop_energy(int iifrom, int iito, double *const *f, double *const *torque,
                              Tally tally)
   {
-    if (dissipation_flag) return compute_loop<true>(iifrom, iito, f, torque, tally);
-    if (eflag_either)
-      compute_loop<true>(iifrom, iito, f, torque, tally);
+    const bool newton = force->newton_pair;
+    const bool energy = dissipation_flag || eflag_either;
+    double d;
+    if (energy)
+      d = newton ? compute_loop<true, true>(iifrom, iito, f, torque, tally)
+                 : compute_loop<true, false>(iifrom, iito, f, torque, tally);
     else
-      compute_loop<false>(iifrom, iito, f, torque, tally);
-    return 0.0;
+      d = newton ? compute_loop<false, true>(iifrom, iito, f, torque, tally)
+                 : compute_loop<false, false>(iifrom, iito, f, torque, tally);
+    return dissipation_flag ? d : 0.0;
   }
 };
 
