@@ -76,10 +76,10 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   // ENERGY, evdwl is the contact's stored energy (0 otherwise) and the loop
   // returns the energy its contacts dissipated in this step (each pair once
   // over all ranks: half of a pair with a ghost when newton_pair is off).
-  // NEWTON is newton_pair, a template argument like LAMMPS's /omp pair
-  // styles have it (with the special-bits branch below: pair time 0.93
-  // [0.72, 1.15] of the runtime test's, 16 interleaved segments, 13 of 16
-  // faster; bench/README.md)
+  // NEWTON is newton_pair, a template argument as in LAMMPS's /omp pair
+  // styles (with the special-bits branch below: pair time 0.93 [0.72, 1.15]
+  // of the loop that tested newton_pair at run time, 16 interleaved
+  // segments, 13 of them faster; bench/README.md)
   template <bool ENERGY, bool NEWTON, class Tally>
   double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
   {
