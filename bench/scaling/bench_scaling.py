@@ -18,16 +18,18 @@ four paper-scale runs (a-d to 25 % strain) and the preparation.
 
 Projection model (written down; the efficiencies are assumptions):
   time = steps x t_step
-  steps of a run = 0.25 H0 / (u dt), H0 = 46 mm, u = u0 (a, b) or 2 u0 (c, d);
-     preparation: prep_steps (the demo's 98,000 steps x 4, the height ratio:
-     contraction and relaxations scale with the column's height) x 1e-6/dt
-  t_step = one core's time per step of this scene at 1 rank: the smallest
+  steps of a run = 0.25 H0 / (u dt), H0 = the prepared sample's (in.run
+     scene) or 46 mm, u = u0 (a, b) or 2 u0 (c, d);
+     preparation: the prepared sample's recorded steps (prep.vars
+     prepsteps) or the demo's 98,000 steps x 4 (the height ratio:
+     contraction and relaxations scale with the column's height), x 1e-6/dt
+  t_step = one core's time per step of the scene at 1 rank: the smallest
      loop time x %CPU / steps of the repetitions (the CPU time the run got
-     on the shared machine), x modify_factor (1.0: in.run's extra fixes,
-     the sealed rings and the curve, act on 276 ring nodes and a few
-     globals)
-  here, 2 cores: t_step / (2 e2), e2 = the measured 2-rank speed-up / 2
-     (0.9 assumed when that speed-up is below 1, i.e. the machine was busy)
+     on the shared machine), x modify_factor (1.0)
+  here, 2 cores: the measured median 2-rank loop time / steps; the model
+     t_step / (2 e2), e2 = the measured 2-rank speed-up / 2, is kept as
+     here_2cores_model_h (e2 = 0.9 assumed and used when the measured
+     speed-up is below 1, i.e. the machine was busy)
   cluster: t_step / (P ecl), P = atoms / 2000 ranks, ecl = 0.8 assumed
   The measured 2-rank and 1 x 2-thread speed-ups are reported.  Open MPI
   binds each mpirun's ranks to cores 0 (and 1); benchlib turns that off
