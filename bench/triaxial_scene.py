@@ -23,7 +23,8 @@ def scene_vars(prep):
     in.prepare) where it is not the inputs' default, demo; without it a
     sample of another scale would run with scale.demo's platens and rates"""
     prep = os.path.abspath(prep)
-    first = open(os.path.join(prep, "prep.vars")).readline()
+    with open(os.path.join(prep, "prep.vars")) as f:
+        first = f.readline()
     scale = first.split("(scale")[1].split(")")[0].strip() if "(scale" in first else "demo"
     v = dict(tri=TRI, out=prep)
     if scale != "demo":

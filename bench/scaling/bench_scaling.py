@@ -86,10 +86,11 @@ def summarize(runs, cfg):
 def prepared_vars(prepared):
     """the variables in.prepare wrote (prep.vars) as a dict of floats"""
     out = {}
-    for line in open(os.path.join(prepared, "prep.vars")):
-        w = line.split()
-        if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
-            out[w[1]] = float(w[3])
+    with open(os.path.join(prepared, "prep.vars")) as f:
+        for line in f:
+            w = line.split()
+            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+                out[w[1]] = float(w[3])
     return out
 
 

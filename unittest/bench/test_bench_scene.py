@@ -7,7 +7,12 @@ recorder):
     demo; without it the sample ran with scale.demo's platens), a demo
     sample no scale option (its stored runs keep their cache key);
   * the accuracy benchmark's plan lists every dt of the sweep in both
-    dashpot modes, the ensemble, the reference and the skins, each once.
+    dashpot modes, the ensemble, the reference and the skins, each once;
+    the full set's plan has no 1e-6 / 1e-9 m/s runs;
+  * the scaling benchmark's real scene runs in.run from the prepared sample
+    in two segments of sc_steps steps (one timed), in each configuration;
+    its projection takes the 2-core time per step as measured, and the
+    prepared sample's height and preparation steps.
 """
 import os
 import sys
@@ -18,8 +23,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 BENCH = os.path.join(HERE, "..", "..", "bench")
 sys.path.insert(0, BENCH)
 sys.path.insert(0, os.path.join(BENCH, "accuracy"))
+sys.path.insert(0, os.path.join(BENCH, "scaling"))
 import triaxial_scene as ts  # noqa: E402
 import bench_accuracy  # noqa: E402
+import bench_scaling  # noqa: E402
+import run_all  # noqa: E402
 
 
 def fake_prep(root, scale):
@@ -86,6 +94,90 @@ class Plan(unittest.TestCase):
         self.assertEqual(roles.count("tiny"), 1)
         self.assertEqual([v["skin"] for r, _, v in specs if r == "skin"], cfg["acc_skins"])
         self.assertTrue(all(v["dt"] == 0.25e-6 for r, _, v in specs if r in ("ref", "ens", "tight", "tiny")))
+
+    def test_full_set_without_the_small_perturbations(self):
+        roles = [r for r, _, _ in bench_accuracy.plan(run_all.FULL6)]
+        self.assertNotIn("tight", roles)
+        self.assertNotIn("tiny", roles)
+        self.assertEqual(roles.count("ens"), 5)
+
+
+LOG = """Loop time of {loop} on {np} procs for {steps} steps with 41904 atoms
+
+{cpu}% CPU use with {np} MPI tasks x 1 OpenMP threads
+
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 1.0        | 1.0        | 1.0        |   0.0 | 70.00
+Modify  | 0.5        | 0.5        | 0.5        |   0.0 | 20.00
+"""
+
+
+class Scaling(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.prep = os.path.join(self.tmp.name, "out-paper")
+        os.makedirs(self.prep)
+        with open(os.path.join(self.prep, "prep.vars"), "w") as f:
+            f.write("variable H0 equal 0.0475\nvariable prepsteps equal 388000\n")
+        open(os.path.join(self.prep, "prep.restart"), "w").close()
+        self.calls = []
+        self.real = (bench_scaling.lammps, bench_scaling.BUILD)
+        bench_scaling.BUILD = self.tmp.name
+
+        def record(inp, log, variables=None, cwd=None, np=1, nthreads=1, extra=None):
+            out = variables["out"]
+            self.calls.append(dict(variables=dict(variables), inp=inp, cwd=cwd, np=np, extra=extra,
+                                   files=sorted(os.listdir(out))))
+            H0, dt, u = 0.0475, variables["dt"], 1e-2
+            nseg = round(float(variables["dstrain"]) * H0 / u / dt)
+            # 1 rank: 20 s, then 28 s (a noisy machine): the projection's
+            # one core is the fastest, its 2 cores the measured 2-rank time,
+            # not the model 1-core time / median speed-up (20 / 2.18 = 9.2 ms)
+            n1 = sum(1 for c in self.calls if c["np"] == 1 and not c["extra"])
+            loop = ([20.0, 28.0][(n1 - 1) % 2] if np == 1 else 11.0) if nthreads == 1 else 15.0
+            with open(log, "w") as f:    # warm-up segment, then the timed one
+                f.write(LOG.format(loop=99.0, np=np, steps=nseg, cpu=100.0))
+                f.write(LOG.format(loop=loop, np=np, steps=nseg, cpu=100.0))
+            return "lmp", 1.0
+
+        bench_scaling.lammps = record
+
+    def tearDown(self):
+        bench_scaling.lammps, bench_scaling.BUILD = self.real
+        self.tmp.cleanup()
+
+    def test_scene_segments_and_projection(self):
+        cfg = dict(sc_dt=2e-6, sc_steps=1000, sc_reps=2)
+        r = bench_scaling.run_scene(cfg, self.prep, log=lambda *a: None)
+        self.assertEqual(len(self.calls), 6)    # 3 configurations x 2 repetitions
+        for c in self.calls:
+            v = c["variables"]
+            self.assertTrue(c["inp"].endswith(os.path.join("examples", "triaxial", "in.run")))
+            self.assertEqual(os.path.dirname(c["inp"]), c["cwd"])
+            self.assertEqual((v["run"], v["scale"], v["dt"]), ("a", "paper", 2e-6))
+            self.assertEqual(round(float(v["dstrain"]) * 0.0475 / 1e-2 / 2e-6), 1000)
+            self.assertAlmostEqual(float(v["strain_max"]), 2 * float(v["dstrain"]))
+            self.assertEqual(c["files"], ["prep.restart", "prep.vars"])
+        self.assertEqual(sum(1 for c in self.calls if c["extra"] and "omp" in c["extra"]), 2)
+        self.assertEqual(r["steps"], 1000)    # the timed segment, not the warm-up
+        self.assertAlmostEqual(r["configs"]["2 ranks"]["speedup_vs_1rank"]["median"], (20.0 + 28.0) / 2 / 11.0)
+        self.assertEqual((r["H0_m"], r["prep_steps_at_1e-6"]), (0.0475, 388000))
+        pr = bench_scaling.project(r, 1.0, r["prep_steps_at_1e-6"], H0=r["H0_m"])
+        self.assertAlmostEqual(pr["t_step_1core_s"], 0.020)
+        self.assertAlmostEqual(pr["t_step_2cores_s"], 0.011)
+        row = [x for x in pr["rows"] if x["run"] == "a" and x["dt"] == 2e-6][0]
+        self.assertAlmostEqual(row["steps"], 0.25 * 0.0475 / (1e-2 * 2e-6))
+        self.assertAlmostEqual(row["here_2cores_h"], row["steps"] * 0.011 / 3600)
+        self.assertAlmostEqual(row["here_2cores_model_h"], row["steps"] * 0.020 / (24.0 / 11.0) / 3600)
+        prep = [x for x in pr["rows"] if x["run"] == "prep" and x["dt"] == 2e-6][0]
+        self.assertAlmostEqual(prep["steps"], 194000)
+
+    def test_busy_machine_falls_back_to_the_model(self):
+        r = bench_scaling.run_scene(dict(sc_dt=2e-6, sc_steps=500, sc_reps=1), self.prep, log=lambda *a: None)
+        r["configs"]["2 ranks"]["speedup_vs_1rank"]["median"] = 0.7    # slower on 2: a busy machine
+        pr = bench_scaling.project(r, 1.0, 388000, H0=0.0475)
+        self.assertAlmostEqual(pr["t_step_2cores_s"], 20.0 / 500 / (2 * 0.9))
 
 
 if __name__ == "__main__":
