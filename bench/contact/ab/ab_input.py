@@ -7,6 +7,8 @@ labelled '@AB style rep' for ab_parse.py.
   ab_input.py newton|off REPS STEPS TAG[,TAG...] [PLUGINDIR] [DATA] > in.ab
   build/bare/lmp -in in.ab -log log.ab -screen none
   ab_parse.py log.ab
+With AB_GRANULAR=1 pair granular with the fazekas sub-models runs too (use
+build/lmp, which has them, instead of build/bare/lmp).
 """
 import os
 import sys
@@ -19,6 +21,8 @@ pdir = sys.argv[5] if len(sys.argv) > 5 else os.path.join(ROOT, "bench", "build"
 data = sys.argv[6] if len(sys.argv) > 6 else os.path.join(ROOT, "bench", "build", "data.box.27000")
 S = {t: ("gran/%s/history" % t, "* * 1e6 1.0 1e4 1.0 0.5") for t in tags}
 S["hz"] = ("gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1", "* *")
+if os.environ.get("AB_GRANULAR"):    # pair granular with the fazekas sub-models (needs a LAMMPS with MEMBRANE)
+    S["gf"] = ("granular", "* * fazekas 1e6 1.0 damping fazekas tangential fazekas 1e4 1.0 0.5")
 L = ["units si", "atom_style sphere", "atom_modify map array", "comm_modify vel yes",
      "newton %s" % newton, "boundary p p p"]
 L += ["plugin load %s" % os.path.join(pdir, "ab_%s.so" % t) for t in tags]
