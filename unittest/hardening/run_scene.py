@@ -18,7 +18,8 @@ scene of in.scene (a demo-scale triaxial cell with every stateful fix).
       history and the platen's tilt are not in a data file): printed only.
   run_scene.py ranks --nps 1,2,4 [--tiled]
       the scene on 1, 2 and 4 ranks (and on 2 ranks with comm_style tiled and
-      fix balance rcb): the curves sigma(t), tilt(t) agree with the 1-rank run
+      fix balance rcb, and with the triaxial scripts' fix balance shift xyz):
+      the curves sigma(t), tilt(t) agree with the 1-rank run
       within 10x the envelope of a 1-rank run whose grains were all moved by
       up to 1e-18 m (a few ulp of their coordinates), i.e. within what
       round-off alone does to this chaotic system over the same steps.
@@ -218,13 +219,16 @@ def do_ranks(a, work, check):
     nps = [int(x) for x in a.nps.split(",")]
     n = a.n1 + a.n2
     print(f"rank invariance over {n} steps ({a.n1} + {a.n2}) on {nps} ranks"
-          + (", and comm_style tiled + fix balance rcb on 2 ranks" if a.tiled else ""))
+          + (", and comm_style tiled + fix balance rcb, brick + fix balance shift on 2 ranks"
+             if a.tiled else ""))
     runs = {}
     for p in nps:
         runs[f"np{p}"] = lmp_run(a, work, f"np{p}", p, n1=a.n1, n2=a.n2)
     runs["pert"] = lmp_run(a, work, "pert", 1, n1=a.n1, n2=a.n2, perturb=1e-15)
     if a.tiled:
         runs["tiled"] = lmp_run(a, work, "tiled", 2, n1=a.n1, n2=a.n2, comm="tiled")
+        # the triaxial scripts' recipe: brick + fix balance shift (in.run, in.prepare)
+        runs["shift"] = lmp_run(a, work, "shift", 2, n1=a.n1, n2=a.n2, comm="shift")
     base = f"np{nps[0]}"
     cb = curve(work, base)
     sb = state(work, base)
@@ -234,15 +238,16 @@ def do_ranks(a, work, check):
     de = diffs(sb, state(work, "pert"))
     print(f"  envelope (1 rank, grains moved by <= 1e-18 m): final state {fmt(de)}")
     print("  envelope curves: " + ", ".join(f"{k} {v[0]:.3g} (of {v[1]:.3g})" for k, v in env.items()))
-    others = [f"np{p}" for p in nps[1:]] + (["tiled"] if a.tiled else [])
+    others = [f"np{p}" for p in nps[1:]] + (["tiled", "shift"] if a.tiled else [])
     if a.tiled:
-        # fix balance rcb did balance: the last Nlocal line of the tiled run
+        # fix balance (rcb; shift) did balance: the last Nlocal line of the run
         import re
-        nl = re.findall(r"^Nlocal:\s+(\S+) ave\s+(\S+) max\s+(\S+) min", open(
-            os.path.join(work, "tiled.log")).read(), re.M)[-1]
-        ave, mx, mn = (float(v) for v in nl)
-        check(mx <= 1.05 * ave, f"ranks tiled: fix balance rcb balanced the atoms "
-              f"(Nlocal ave {ave:g}, max {mx:g}, min {mn:g}; threshold 1.05)")
+        for o, how in (("tiled", "rcb"), ("shift", "shift xyz")):
+            nl = re.findall(r"^Nlocal:\s+(\S+) ave\s+(\S+) max\s+(\S+) min", open(
+                os.path.join(work, o + ".log")).read(), re.M)[-1]
+            ave, mx, mn = (float(v) for v in nl)
+            check(mx <= 1.05 * ave, f"ranks {o}: fix balance {how} balanced the atoms "
+                  f"(Nlocal ave {ave:g}, max {mx:g}, min {mn:g}; threshold 1.05)")
     for o in others:
         co = curve(work, o)
         d = diffs(sb, state(work, o))

@@ -19,7 +19,8 @@ set_tests_properties(hardening_bad_input_np2 PROPERTIES ENVIRONMENT "${MEMBRANE_
 # restart = continuous run bitwise (1 rank: write_restart between runs;
 # 2 ranks: the restart command inside a run), write_data/read_data (what it
 # carries, and the continuation without history-dependent forces), rank
-# invariance 1/2/4 ranks and comm_style tiled + fix balance rcb within the
+# invariance 1/2/4 ranks, comm_style tiled + fix balance rcb and fix balance
+# shift xyz (the triaxial scripts' recipe) within the
 # round-off envelope of a 1-ulp-scale perturbation
 set(_scene ${MEMBRANE_PYTHON} ${_hdir}/run_scene.py --lmp ${LMP} --source ${CMAKE_SOURCE_DIR}
   --mpiexec ${MPIEXEC_BIN})
