@@ -47,21 +47,33 @@ SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
 
 
 def run(cfg, data, hdata, mem, ztop, R, log=print):
+    def one(name, kw, rep):
+        lg = os.path.join(BUILD, "log.scaling.%s.%d" % (name.replace(" ", "_"), rep))
+        cmd, _ = lammps(os.path.join(os.path.dirname(HERE), "membrane", "in.membrane_cost"), lg, variables={
+            "variant": "B", "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop, "R": R,
+            "nwarm": cfg["sc_warm"], "nsteps": cfg["sc_steps"]}, **kw)
+        return ("cd bench/build && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") + cmd,
+                [x for x in parse_runs(lg) if x["label"] == "B"][0])
+
+    runs, cmds = interleave(cfg, one, log)
+    res = summarize(runs, cfg)
+    res.update({"warmup": cfg["sc_warm"], "commands": cmds})
+    return res
+
+
+def interleave(cfg, one, log):
+    """sc_reps repetitions of every configuration, the order reversed every
+    other repetition; one(name, kw, rep) -> (command, parsed run).  Returns
+    the runs per configuration and the last command of each"""
     runs = {c: [] for c, _ in CONFIGS}
     cmds = {}
     for rep in range(cfg["sc_reps"]):
         for name, kw in (CONFIGS if rep % 2 == 0 else CONFIGS[::-1]):
-            lg = os.path.join(BUILD, "log.scaling.%s.%d" % (name.replace(" ", "_"), rep))
-            cmd, _ = lammps(os.path.join(os.path.dirname(HERE), "membrane", "in.membrane_cost"), lg, variables={
-                "variant": "B", "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop, "R": R,
-                "nwarm": cfg["sc_warm"], "nsteps": cfg["sc_steps"]}, **kw)
-            cmds[name] = "cd bench/build && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") + cmd
-            r = [x for x in parse_runs(lg) if x["label"] == "B"][0]
+            cmds[name], r = one(name, kw, rep)
             runs[name].append(r)
-            log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"], r.get("cpu_percent", 0)))
-    res = summarize(runs, cfg)
-    res.update({"warmup": cfg["sc_warm"], "commands": cmds})
-    return res
+            log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
+                                                                             r.get("cpu_percent", 0)))
+    return runs, cmds
 
 
 def summarize(runs, cfg):
@@ -103,28 +115,23 @@ def run_scene(cfg, prepared, log=print):
     pv = prepared_vars(prepared)
     dt, u0 = cfg["sc_dt"], 1e-2
     dstrain = cfg["sc_steps"] * u0 * dt / pv["H0"]
-    runs = {c: [] for c, _ in CONFIGS}
-    cmds = {}
-    for rep in range(cfg["sc_reps"]):
-        for name, kw in (CONFIGS if rep % 2 == 0 else CONFIGS[::-1]):
-            tag = "%s.%d" % (name.replace(" ", "_"), rep)
-            out = os.path.join(BUILD, "scaling-scene." + tag)
-            if os.path.isdir(out):
-                shutil.rmtree(out)
-            os.makedirs(out)
-            shutil.copy(os.path.join(prepared, "prep.vars"), out)
-            os.symlink(os.path.abspath(os.path.join(prepared, "prep.restart")), os.path.join(out, "prep.restart"))
-            lg = os.path.join(out, "log.run_a")
-            cmd, _ = lammps(os.path.join(tri, "in.run"), lg, cwd=tri, variables={
-                "scale": "paper", "run": "a", "out": out, "dt": dt, "dstrain": "%.10g" % dstrain,
-                "strain_max": "%.10g" % (2 * dstrain), "dump_every": 1000}, **kw)
-            cmds[name] = "cd examples/triaxial && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") + \
-                cmd.replace(ROOT + "/", "")
-            r = parse_runs(lg)[-1]
-            runs[name].append(r)
-            log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
-                                                                             r.get("cpu_percent", 0)))
+    def one(name, kw, rep):
+        out = os.path.join(BUILD, "scaling-scene.%s.%d" % (name.replace(" ", "_"), rep))
+        if os.path.isdir(out):
             shutil.rmtree(out)
+        os.makedirs(out)
+        shutil.copy(os.path.join(prepared, "prep.vars"), out)
+        os.symlink(os.path.abspath(os.path.join(prepared, "prep.restart")), os.path.join(out, "prep.restart"))
+        lg = os.path.join(out, "log.run_a")
+        cmd, _ = lammps(os.path.join(tri, "in.run"), lg, cwd=tri, variables={
+            "scale": "paper", "run": "a", "out": out, "dt": dt, "dstrain": "%.10g" % dstrain,
+            "strain_max": "%.10g" % (2 * dstrain), "dump_every": 1000}, **kw)
+        r = parse_runs(lg)[-1]
+        shutil.rmtree(out)
+        return ("cd examples/triaxial && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") +
+                cmd.replace(ROOT + "/", ""), r)
+
+    runs, cmds = interleave(cfg, one, log)
     res = summarize(runs, cfg)
     res.update({"scene": "examples/triaxial/in.run, run a, from %s/prep.restart" % os.path.relpath(prepared, ROOT),
                 "dt": dt, "commands": cmds, "prep_steps_at_1e-6": pv.get("prepsteps"), "H0_m": pv["H0"]})
