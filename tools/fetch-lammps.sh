@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
 # Fetch the pinned LAMMPS source (Debian source package lammps 20250204+dfsg.1-2,
-# LAMMPS 4Feb2025) with apt only, verify its SHA256 and unpack it into the cache.
+# LAMMPS 4Feb2025) with apt only, verify its SHA256, unpack it into the cache
+# and apply tools/patches/*.patch (fixes of LAMMPS bugs that MEMBRANE's users
+# meet; each patch says why).  The marker file holds the tarball's and the
+# patches' hashes: a changed patch set unpacks the source again, and
+# tools/lammps-build.sh puts the marker into its build key.
 # Prints the unpacked source directory on stdout.  Never touches the system's
 # apt sources: a private sources file and lists directory live in the cache.
 set -euo pipefail
+HERE=$(cd "$(dirname "$0")/.." && pwd)
 CACHE=${MEMBRANE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane}
 VERSION=20250204+dfsg.1-2
 TARBALL=lammps_20250204+dfsg.1.orig.tar.xz
 SHA256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
 SRCDIR=$CACHE/lammps-4Feb2025
-mkdir -p "$CACHE/apt/lists/partial" "$CACHE/dl"
+mkdir -p "$CACHE/apt/lists/partial" "$CACHE/dl" "$CACHE/locks"
+PATCHES=$(ls "$HERE"/tools/patches/*.patch 2>/dev/null | LC_ALL=C sort || true)
+PHASH=$( (echo none; for p in $PATCHES; do cat "$p"; done) | sha256sum | cut -c1-12)
+MARK="$SHA256 patches-$PHASH"
 
-if [ -f "$SRCDIR/.membrane-verified" ]; then echo "$SRCDIR"; exit 0; fi
+# one fetch at a time (CMake configures of several build dirs)
+exec 8> "$CACHE/locks/fetch-lammps.lock"
+flock 8
+if [ "$(cat "$SRCDIR/.membrane-verified" 2>/dev/null)" = "$MARK" ]; then echo "$SRCDIR"; exit 0; fi
 
 verify() { echo "$SHA256  $CACHE/dl/$TARBALL" | sha256sum --check --status; }
 
@@ -35,6 +46,11 @@ fi
 echo "fetch-lammps: $TARBALL verified (sha256 $SHA256)" >&2
 rm -rf "$SRCDIR.tmp" && mkdir -p "$SRCDIR.tmp"
 tar -xJf "$CACHE/dl/$TARBALL" -C "$SRCDIR.tmp" --strip-components=1
+for p in $PATCHES; do
+  patch -p1 --forward --batch --quiet -d "$SRCDIR.tmp" < "$p" >&2 \
+    || { echo "fetch-lammps: ERROR: patch $p does not apply to $TARBALL" >&2; exit 1; }
+  echo "fetch-lammps: applied $(basename "$p")" >&2
+done
 rm -rf "$SRCDIR" && mv "$SRCDIR.tmp" "$SRCDIR"
-touch "$SRCDIR/.membrane-verified"
+echo "$MARK" > "$SRCDIR/.membrane-verified"
 echo "$SRCDIR"

@@ -48,7 +48,9 @@ else
   PKGHASH=pkg-$(cd "$HERE" && cat $PKGFILES | sha256sum | cut -c1-12)
 fi
 LMPVER=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h" | tr -d ' ')
-OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
+# the source's marker (tools/fetch-lammps.sh) carries the applied patches
+OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(cat "$SRC/.membrane-verified" 2>/dev/null)" \
+          "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
 KEY="lammps-${LMPVER}-${OPTHASH}-${PKGHASH}"
 BDIR=$CACHE/build/$KEY
 
