@@ -17,7 +17,11 @@ set(MEMBRANE_TEST_ENV
   "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_btl_vader_single_copy_mechanism=none"
   "OMPI_MCA_mpi_yield_when_idle=1" "OMPI_MCA_hwloc_base_binding_policy=none"
   "OMP_NUM_THREADS=1" "OMP_PROC_BIND=false" "OMP_WAIT_POLICY=passive"
-  "MEMBRANE_BUILD_DIR=${CMAKE_BINARY_DIR}" "MEMBRANE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  "MEMBRANE_BUILD_DIR=${CMAKE_BINARY_DIR}" "MEMBRANE_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  # glibc fills every allocation with a fixed pattern: a read of memory that
+  # was never set (LAMMPS 4Feb2025's pair granular cutoff after read_restart,
+  # tools/patches) fails every time instead of now and then
+  "MALLOC_PERTURB_=165")
 set(MEMBRANE_SKIP_IS_FAILURE "\\[  SKIPPED \\]")
 
 add_library(membrane_test_main STATIC membrane_test_main.cpp)

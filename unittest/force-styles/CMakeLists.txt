@@ -39,11 +39,10 @@ function(membrane_add_yaml_test yaml tester)
   set(tname YAML:${_n})
   add_test(NAME ${tname} COMMAND ${tester} ${MEMBRANE_FS_SOURCE_DIR}/${yaml} --gtest_filter=${_filter}
     WORKING_DIRECTORY ${MEMBRANE_FS_BINARY_DIR})
-  # MALLOC_PERTURB_: glibc fills new allocations with a fixed pattern, so a
-  # read of uninitialised memory fails every time instead of now and then
-  # (it found LAMMPS 4Feb2025's pair granular leaving its global cutoff unset
-  # after read_restart: see granular-pair-granular_fazekas.yaml)
-  set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV};MALLOC_PERTURB_=165"
+  # MEMBRANE_TEST_ENV has MALLOC_PERTURB_ (unittest/CMakeLists.txt): here it
+  # found LAMMPS 4Feb2025's pair granular leaving its global cutoff unset
+  # after read_restart (granular-pair-granular_fazekas.yaml)
+  set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${MEMBRANE_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "${MEMBRANE_SKIP_IS_FAILURE}" LABELS "yaml" TIMEOUT 300)
 endfunction()
 set(MEMBRANE_FS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")

@@ -8,8 +8,7 @@ prerequisites: ! |
   atom sphere
   pair granular
 pre_commands: ! ""
-post_commands: ! |
-  pair_style granular
+post_commands: ! ""
 input_file: in.membrane-granular
 pair_style: granular
 pair_coeff: ! |
