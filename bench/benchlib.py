@@ -14,13 +14,15 @@ MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
 def machine():
     cpu = ""
     try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip(); break
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip(); break
     except OSError:
         pass
     try:
-        load = open("/proc/loadavg").read().split()[:3]
+        with open("/proc/loadavg") as f:
+            load = f.read().split()[:3]
     except OSError:
         load = []
     return {"uname": " ".join(platform.uname()), "nproc": os.cpu_count(), "cpu": cpu,
@@ -65,7 +67,9 @@ def parse_runs(logfile):
     """list of runs {label, loop, procs, steps, atoms, sections{avg}, neigh_builds, dangerous}
     a run is labelled by the last line '@BENCH label' printed before it"""
     runs, label, cur = [], None, None
-    for line in open(logfile, errors="replace"):
+    with open(logfile, errors="replace") as f:
+        lines = f.readlines()
+    for line in lines:
         if line.startswith("@BENCH "):
             label = line.split(None, 1)[1].strip()
             continue

@@ -10,7 +10,9 @@ TRI = os.path.join(ROOT, "examples", "triaxial")
 
 def scale_vars(scale):
     v = {}
-    for line in open(os.path.join(TRI, "scale." + scale)):
+    with open(os.path.join(TRI, "scale." + scale)) as f:
+        lines = f.readlines()
+    for line in lines:
         w = line.split()
         if len(w) >= 4 and w[0] == "variable":
             v[w[1]] = w[3]
@@ -82,7 +84,8 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     key = [np, nthreads, extra, sorted((k, str(x)) for k, x in vv.items())]
     if reuse and os.environ.get("BENCH_FRESH") != "1" and os.path.exists(cache):
         import json
-        old = json.load(open(cache))
+        with open(cache) as f:
+            old = json.load(f)
         if old.get("key") == json.loads(json.dumps(key)):
             return old["res"]
     for f in (log, os.path.join(prep, cname)):
@@ -91,7 +94,10 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     cmd, t = lammps(os.path.join(bench, "accuracy", "in.compress"), log, np=np, nthreads=nthreads,
                     variables=vv, cwd=prep, check=False, extra=extra)
     res = {"name": name, "command": cmd, "log": os.path.relpath(log, ROOT), "vars": v, "ok": t >= 0}
-    txt = open(log, errors="replace").read() if os.path.exists(log) else ""
+    txt = ""
+    if os.path.exists(log):
+        with open(log, errors="replace") as f:
+            txt = f.read()
     err = [l for l in txt.splitlines() if l.startswith("ERROR")]
     res["error"] = err[0] if err else ("exit code %d" % -t if t < 0 else None)
     runs = [r for r in parse_runs(log) if r["label"] == name] if txt else []
@@ -103,7 +109,9 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     cf = os.path.join(prep, cname)
     rows = []
     if os.path.exists(cf):
-        for line in open(cf):
+        with open(cf) as f:
+            lines = f.readlines()
+        for line in lines:
             if line.startswith("#"):
                 continue
             w = line.split()
@@ -118,5 +126,6 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
         res["ok"] = False
         res["error"] = "grains outside the membrane" if res["final"]["outside"] > 0 else "NaN in the output"
     import json
-    json.dump({"key": key, "res": res}, open(cache, "w"))
+    with open(cache, "w") as f:
+        json.dump({"key": key, "res": res}, f)
     return res

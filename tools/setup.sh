@@ -53,10 +53,7 @@ export OMPI_MCA_hwloc_base_binding_policy=${OMPI_MCA_hwloc_base_binding_policy:-
 case $WHAT in
   test)
     stamp "running all tests"
-    # a failed test runs once more (a known intermittent 2-rank hang in
-    # test_contact_invariance, unittest/contact/tests.cmake); a test that
-    # fails twice fails the run, and the first failure stays in the log
-    ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure --repeat until-pass:2
+    ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure
     stamp "all tests passed" ;;
   demo)
     stamp "running the demo (examples/triaxial, scale demo)"

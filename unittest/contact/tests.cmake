@@ -2,12 +2,12 @@
 set(_cdir ${CMAKE_CURRENT_LIST_DIR})
 membrane_add_test(test_contact_law SOURCES ${_cdir}/test_contact_law.cpp LABELS contact)
 membrane_add_test(test_contact_physics SOURCES ${_cdir}/test_contact_physics.cpp LABELS contact)
-# Known intermittent hang (2026-12-16, about 1 run in 10-80 on 2 ranks, in
-# RestartEqualsContinuousRun/granular): one rank stops in NBinStandard::setup_bins
-# with error->all while the other waits in CommBrick::exchange, i.e. the ranks
-# disagree on the neighbour bins at the setup of a run; not diagnosed yet.  A
-# normal run takes 1-2 s (40 s on a loaded machine): the timeout is 180 s, and
-# tools/setup.sh test reruns a failed test once (ctest --repeat until-pass:2).
+# RestartEqualsContinuousRun/granular hung about once in 100 runs on 2 ranks
+# until 2026-12-16: LAMMPS 4Feb2025's pair granular left its global cutoff
+# unset after read_restart, and two ranks with different garbage disagreed on
+# the neighbor bins (tools/patches/lammps-pair-granular-cutoff.patch;
+# PairGranularRestart.CutoffIsTheOneBeforeTheRestart).  A normal run takes
+# 1-2 s (40 s on a loaded machine): the timeout of 180 s ends a hang early.
 membrane_add_test(test_contact_invariance SOURCES ${_cdir}/test_contact_invariance.cpp
   NP 1 2 4 LABELS contact TIMEOUT 180)
 membrane_add_test(test_contact_energy SOURCES ${_cdir}/test_contact_energy.cpp
