@@ -115,7 +115,7 @@ def membrane_data(Rnode, ztop, offset):
     return out
 
 
-def bench_membrane(cfg, meta):
+def bench_membrane(cfg, meta, paper_prep=None):
     data, ztop = carve(cfg["N"], cfg["R"], cfg["H"])
     ngr = int(open(data).read().split(" atoms")[0].split()[-1])
     hdata = hybrid(data)
@@ -151,25 +151,75 @@ def bench_membrane(cfg, meta):
     res["hybrid_style_percent"] = stats([100 * (runs["A2"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
     res["target_percent"] = 25
     res["target_met"] = res["membrane_on_top_percent"]["median"] <= 25
+    if paper_prep and all(os.path.isfile(os.path.join(paper_prep, f)) for f in ("prep.restart", "prep.vars")):
+        print("membrane benchmark: the paper's scale, relaxed, from %s ..." % paper_prep, flush=True)
+        res["paper_relaxed"] = bench_membrane_paper(cfg, paper_prep)
+        # the issue's measure is at the paper's scale: the steady state decides
+        res["target_met"] = res["paper_relaxed"]["membrane_on_top_percent"]["median"] <= 25
+        res["target_from"] = "paper_relaxed (the synthetic scene above starts unrelaxed)"
+    else:
+        res["target_from"] = "the synthetic scene (no prepared paper-scale sample in %s)" % paper_prep
     res.update(meta)
     write_json("membrane%s.json" % cfg["sfx"], res)
-    # plot: stacked breakdown
+    # plot: stacked breakdown, the synthetic scene and (when measured) the paper's relaxed one
     from benchlib import plt
     p = plt()
-    fig, ax = p.subplots(figsize=(6, 4))
-    bottom = [0.0] * 3
-    for k in ("Pair", "Bond", "Neigh", "Comm", "Modify", "Other", "Output"):
-        vals = [res[v]["breakdown_s"][k]["median"] / res["A"]["loop_s"]["median"] for v in variants]
-        ax.bar(variants, vals, bottom=bottom, label=k)
-        bottom = [b + x for b, x in zip(bottom, vals)]
-    ax.axhline(1.25, color="k", ls="--", lw=0.8); ax.text(2.4, 1.27, "target A+25%", ha="right", fontsize=8)
-    for i, v in enumerate(variants):
-        ax.text(i, bottom[i] + 0.02, "%d rebuilds" % int(sorted(res[v]["neigh_builds"])[n // 2]), ha="center", fontsize=8)
-    ax.set_ylabel("time / loop time of A (median)")
-    ax.set_title("membrane cost: %d grains + %d nodes, %d steps, B = A %+.0f%%"
-                 % (ngr, nodes, cfg["mem_steps"], res["membrane_on_top_percent"]["median"]), fontsize=9)
-    ax.legend(fontsize=7, loc="upper left")
+    panels = [("synthetic, unrelaxed: %d grains + %d nodes, %d steps" % (ngr, nodes, cfg["mem_steps"]), res, variants)]
+    if "paper_relaxed" in res:
+        pr = res["paper_relaxed"]
+        panels.append(("paper scale, relaxed (in.membrane_relaxed), %d steps" % pr["steps_per_run"], pr, ["A", "B"]))
+    fig, axs = p.subplots(1, len(panels), figsize=(6 * len(panels), 4), squeeze=False)
+    for ax, (title, rr, vs) in zip(axs[0], panels):
+        bottom = [0.0] * len(vs)
+        for k in ("Pair", "Bond", "Neigh", "Comm", "Modify", "Other", "Output"):
+            vals = [rr[v]["breakdown_s"][k]["median"] / rr["A"]["loop_s"]["median"] for v in vs]
+            ax.bar(vs, vals, bottom=bottom, label=k)
+            bottom = [b + x for b, x in zip(bottom, vals)]
+        ax.axhline(1.25, color="k", ls="--", lw=0.8)
+        ax.text(len(vs) - 0.6, 1.27, "target A+25%", ha="right", fontsize=8)
+        for i, v in enumerate(vs):
+            ax.text(i, bottom[i] + 0.02, "%d rebuilds" % int(sorted(rr[v]["neigh_builds"])[n // 2]), ha="center", fontsize=8)
+        ax.set_ylabel("time / loop time of A (median)")
+        ax.set_title("%s\nB = A %+.0f%%" % (title, rr["membrane_on_top_percent"]["median"]), fontsize=9)
+        ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout(); fig.savefig(os.path.join(RESULTS, "membrane%s.png" % cfg["sfx"]), dpi=110)
+    return res
+
+
+def bench_membrane_paper(cfg, prep):
+    """the membrane at the paper's scale in its steady state: in.membrane_relaxed
+    from a prepared paper-scale sample (PREP/prep.restart: 27,000 grains,
+    14,904 nodes, the membrane relaxed by in.prepare), run (c)'s set-up, timed;
+    A = the nodes deleted, the grains in fix platen's hard cylinder; B = the
+    membrane as in.run has it.  Interleaved, the same steps; returns the
+    results dict"""
+    tri = os.path.join(ROOT, "examples", "triaxial")
+    variants = ["A", "B"]
+    runs = {v: [] for v in variants}
+    cmds = {}
+    for rep in range(cfg["mem_reps"]):
+        for v in (variants if rep % 2 == 0 else variants[::-1]):
+            log = os.path.join(BUILD, "log.membrane_paper.%s.%d" % (v, rep))
+            cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_relaxed"), log, cwd=tri, variables={
+                "variant": v, "prep": os.path.abspath(prep), "scale": "paper",
+                "nwarm": cfg["memp_warm"], "nsteps": cfg["memp_steps"]})
+            cmds[v] = "cd examples/triaxial && " + cmd.replace(ROOT + "/", "")
+            runs[v].append(parse_runs(log)[-1])
+    res = {"scene": "bench/membrane/in.membrane_relaxed from %s/prep.restart" % os.path.relpath(prep, ROOT),
+           "atoms": {v: runs[v][0]["atoms"] for v in variants}, "steps_per_run": cfg["memp_steps"],
+           "warmup_steps": cfg["memp_warm"], "repetitions": cfg["mem_reps"], "commands": cmds,
+           "variants": {"A": "the membrane's nodes deleted, grains in fix platen zcylinder Rc",
+                        "B": "the membrane as in.run has it"}}
+    for v in variants:
+        rs = runs[v]
+        res[v] = {"loop_s": stats([r["loop"] for r in rs]),
+                  "neigh_builds": [r.get("neigh_builds") for r in rs],
+                  "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
+                                  for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+    n = cfg["mem_reps"]
+    res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
+    res["B_minus_A_s"] = {k: res["B"]["breakdown_s"][k]["median"] - res["A"]["breakdown_s"][k]["median"]
+                          for k in ("Pair", "Bond", "Neigh", "Modify")}
     return res
 
 
@@ -265,8 +315,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=1,
                     help="accuracy: run this many compressions at a time (each on one core)")
     ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
-                    help="scaling: a prepared paper-scale sample (prep.restart, prep.vars) for the real "
-                    "scene (in.run); the projection is made from it when it is there")
+                    help="scaling, membrane: a prepared paper-scale sample (prep.restart, prep.vars) for "
+                    "the real scene (in.run) and the relaxed membrane; used when it is there")
     a = ap.parse_args()
     if a.fresh:
         os.environ["BENCH_FRESH"] = "1"
@@ -275,7 +325,8 @@ def main():
                    mem_warm=100, mem_steps=500, mem_reps=3, pl_steps=300, pl_reps=3)
     else:
         cfg = dict(tag="full", sfx="", N=27000, R=10.5e-3, H=46e-3, c_steps=100, c_reps=3,
-                   mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4)
+                   mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4,
+                   memp_warm=100, memp_steps=1000)
     meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), os.path.realpath(LMP)),
             "lammps_built": time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(os.path.realpath(LMP)))) if os.path.exists(LMP) else None,
             "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
@@ -307,13 +358,21 @@ def main():
                 summary.append(("contact %s: %s" % (c, key), "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), tgt))
     if "membrane" in todo:
         print("membrane benchmark ...", flush=True)
-        r = bench_membrane(cfg, meta)
+        r = bench_membrane(cfg, meta, None if a.quick else a.paper_prep)
         x = r["membrane_on_top_percent"]
-        summary.append(("membrane: B on top of A (%)", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), "<= 25"))
+        summary.append(("membrane: B on top of A (%), synthetic, unrelaxed", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]),
+                        "" if "paper_relaxed" in r else "<= 25"))
         x = r["hybrid_style_percent"]
         summary.append(("membrane: of which hybrid atom style A2/A (%)", "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), ""))
         summary.append(("membrane: neighbour rebuilds A / A2 / B per %d steps" % r["steps_per_run"],
                         " / ".join(str(sorted(r[v]["neigh_builds"])[len(r[v]["neigh_builds"]) // 2]) for v in ("A", "A2", "B")), ""))
+        pr = r.get("paper_relaxed")
+        if pr:
+            x = pr["membrane_on_top_percent"]
+            summary.append(("membrane, paper scale relaxed: B on top of A (%)",
+                            "%.0f [%.0f, %.0f]" % (x["median"], x["min"], x["max"]), "<= 25"))
+            summary.append(("membrane, paper scale relaxed: B - A, s per %d steps" % pr["steps_per_run"],
+                            ", ".join("%s %+.2f" % kv for kv in pr["B_minus_A_s"].items()), ""))
     c6 = dict(QUICK6 if a.quick else FULL6)
     if "accuracy" in todo:
         import bench_accuracy

@@ -209,6 +209,7 @@ def main():
             log = os.path.join(tmp, "log." + variant)
             _, fns, incl = callgrind([lmp, "-var", "prep", tmp, "-var", "scale", "paper", "-var",
                                       "variant", variant, "-var", "nwarm", "50", "-var", "nsteps", "200",
+                                      "-var", "skin", "0.2e-3",    # as measured (in.run: 0.1e-3)
                                       "-in", os.path.join(ROOT, "bench", "membrane",
                                                           "in.membrane_relaxed"),
                                       "-log", log, "-screen", "none"],

@@ -12,7 +12,9 @@ recorder):
   * the scaling benchmark's real scene runs in.run from the prepared sample
     in two segments of sc_steps steps (one timed), in each configuration;
     its projection takes the 2-core time per step as measured, and the
-    prepared sample's height and preparation steps.
+    prepared sample's height and preparation steps;
+  * the membrane's paper-scale case runs in.membrane_relaxed's A and B
+    interleaved from the prepared sample and reports B on top of A.
 """
 import os
 import sys
@@ -178,6 +180,53 @@ class Scaling(unittest.TestCase):
         r["configs"]["2 ranks"]["speedup_vs_1rank"]["median"] = 0.7    # slower on 2: a busy machine
         pr = bench_scaling.project(r, 1.0, 388000, H0=0.0475)
         self.assertAlmostEqual(pr["t_step_2cores_s"], 20.0 / 500 / (2 * 0.9))
+
+
+class MembranePaper(unittest.TestCase):
+    """the membrane's paper-scale case: in.membrane_relaxed from the prepared
+    sample in examples/triaxial, variants A and B interleaved, the last run
+    of each log timed, B on top of A per repetition"""
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.prep = os.path.join(self.tmp.name, "out-paper")
+        os.makedirs(self.prep)
+        self.calls = []
+        self.real = (run_all.lammps, run_all.BUILD)
+        run_all.BUILD = self.tmp.name
+        loops = {"A": [10.0, 12.0, 11.0], "B": [15.0, 15.0, 16.5]}
+
+        def record(inp, log, variables=None, cwd=None, **kw):
+            v = variables["variant"]
+            self.calls.append(dict(variables=dict(variables), inp=inp, cwd=cwd))
+            k = sum(1 for c in self.calls if c["variables"]["variant"] == v) - 1
+            with open(log, "w") as f:    # the warm-up run, then the timed one
+                f.write(LOG.format(loop=99.0, np=1, steps=100, cpu=100.0))
+                f.write(LOG.format(loop=loops[v][k], np=1, steps=1000, cpu=100.0))
+                if v == "B":
+                    f.write("Bond    | 0.25       | 0.25       | 0.25       |   0.0 |  2.00\n")
+            return "lmp", 1.0
+
+        run_all.lammps = record
+
+    def tearDown(self):
+        run_all.lammps, run_all.BUILD = self.real
+        self.tmp.cleanup()
+
+    def test_interleaved_and_on_top(self):
+        r = run_all.bench_membrane_paper(dict(mem_reps=3, memp_warm=100, memp_steps=1000), self.prep)
+        order = [c["variables"]["variant"] for c in self.calls]
+        self.assertEqual(order, ["A", "B", "B", "A", "A", "B"])
+        for c in self.calls:
+            v = c["variables"]
+            self.assertTrue(c["inp"].endswith(os.path.join("bench", "membrane", "in.membrane_relaxed")))
+            self.assertTrue(c["cwd"].endswith(os.path.join("examples", "triaxial")))
+            self.assertEqual((v["prep"], v["scale"], v["nwarm"], v["nsteps"]),
+                             (os.path.abspath(self.prep), "paper", 100, 1000))
+        # per repetition: 15/10, 15/12, 16.5/11 - 1
+        self.assertEqual(r["membrane_on_top_percent"]["values"], [50.0, 25.0, 50.0])
+        self.assertEqual(r["A"]["loop_s"]["values"], [10.0, 12.0, 11.0])
+        self.assertAlmostEqual(r["B_minus_A_s"]["Bond"], 0.25)
+        self.assertAlmostEqual(r["B_minus_A_s"]["Pair"], 0.0)
 
 
 if __name__ == "__main__":
