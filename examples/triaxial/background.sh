@@ -19,6 +19,8 @@
 set -e
 scale=${1:-paper}
 lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
+# the jobs run in another folder: a relative path to LAMMPS made absolute
+case $lmp in /*) ;; */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac
 runs=${3:-c d}
 strain=${4:-0.10}
 NP=${NP:-1}
@@ -36,11 +38,7 @@ if [ -n "$AFTER_PID" ]; then
 fi
 bash gen.sh "$scale" /usr/bin/python3 > /dev/null
 launch=$(date +%Y%m%d-%H%M%S)
-frozen=$out/frozen/$launch
-mkdir -p "$frozen"
-cp in.prepare in.run in.seal "scale.$scale" ../../potentials/fazekas2005.params "$frozen/"
-[ -f in.guard ] && cp in.guard "$frozen/"
-[ -f in.energy ] && cp in.energy "$frozen/"
+frozen=$(bash freeze.sh "$out" "$scale" "$launch")
 say() { echo "$(date '+%F %T') $*" >> "$out/background.log"; }
 say "launch $launch: pid $$, lmp $lmp, NP $NP, nice $NICE, runs $runs to $strain"
 if [ ! -f "$out/prep.restart" ]; then

@@ -8,11 +8,15 @@
 # OUT (output folder, default examples/triaxial/out-<scale>).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
 # Started again it goes on: the preparation from out-<scale>/prep.stage, each run
-# from its restart (delete out-<scale>/ to start over).  For runs of hours in the
-# background (niced, frozen input copies, numbered logs) use background.sh.
+# from its restart (delete out-<scale>/ to start over).  LAMMPS runs copies of the
+# inputs made at the start (out-<scale>/frozen/run-<date>/, freeze.sh): editing
+# in.run while it runs changes the next launch, not this one.  For runs of hours
+# in the background (niced, numbered logs) use background.sh.
 set -e
 scale=${1:-demo}
 lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
+# the jobs run in another folder: a relative path to LAMMPS made absolute
+case $lmp in /*) ;; */*) lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp") ;; esac
 here=$(cd "$(dirname "$0")" && pwd)
 NP=${NP:-2}
 PY=${PY:-/usr/bin/python3}
@@ -32,14 +36,16 @@ out=$(cd "$out" && pwd)
 cd "$here"
 t0=$(date +%s)
 bash gen.sh $scale $PY "$out"
+frozen=$(bash freeze.sh "$out" $scale run-$(date +%Y%m%d-%H%M%S))
 if [ ! -f "$out/prep.restart" ]; then
-  mpirun -np $NP "$lmp" -var scale $scale -var out "$out" $extra -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare"
+  (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" $extra \
+      -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare")
 fi
 grep '^PREP' "$out/log.prepare" || true
 t1=$(date +%s)
 for r in $runs; do
-  mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var run $r -var strain_max $strain -in in.run \
-      -log "$out/log.run_$r" > "$out/screen.run_$r"
+  (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" -var run $r \
+      -var strain_max $strain -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
   grep '^PROGRESS' "$out/log.run_$r" | tail -1
 done
 t2=$(date +%s)
