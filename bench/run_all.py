@@ -115,6 +115,16 @@ def membrane_data(Rnode, ztop, offset):
     return out
 
 
+def summarize_variants(runs):
+    """per variant (runs: variant -> the timed runs of its repetitions): loop
+    time, neighbour rebuilds and LAMMPS's timing breakdown"""
+    return {v: {"loop_s": stats([r["loop"] for r in rs]),
+                "neigh_builds": [r.get("neigh_builds") for r in rs],
+                "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
+                                for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+            for v, rs in runs.items()}
+
+
 def bench_membrane(cfg, meta, paper_prep=None):
     data, ztop = carve(cfg["N"], cfg["R"], cfg["H"])
     ngr = int(open(data).read().split(" atoms")[0].split()[-1])
@@ -139,12 +149,7 @@ def bench_membrane(cfg, meta, paper_prep=None):
                "A": "grains (atom_style sphere) + hard cylinder (fix wall/gran zcylinder, fazekas) + 2 platens",
                "A2": "as A with atom_style hybrid sphere bond",
                "B": "grains + membrane (bond membrane, fix membrane/pressure 500 Pa, nodes nve, grain-node contacts, node-node excluded) + 2 platens"}}
-    for v in variants:
-        rs = runs[v]
-        res[v] = {"loop_s": stats([r["loop"] for r in rs]),
-                  "neigh_builds": [r.get("neigh_builds") for r in rs],
-                  "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
-                                  for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+    res.update(summarize_variants(runs))
     n = cfg["mem_reps"]
     res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
     res["membrane_on_top_of_A2_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A2"][k]["loop"] - 1) for k in range(n)])
@@ -210,12 +215,7 @@ def bench_membrane_paper(cfg, prep):
            "warmup_steps": cfg["memp_warm"], "repetitions": cfg["mem_reps"], "commands": cmds,
            "variants": {"A": "the membrane's nodes deleted, grains in fix platen zcylinder Rc",
                         "B": "the membrane as in.run has it"}}
-    for v in variants:
-        rs = runs[v]
-        res[v] = {"loop_s": stats([r["loop"] for r in rs]),
-                  "neigh_builds": [r.get("neigh_builds") for r in rs],
-                  "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
-                                  for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+    res.update(summarize_variants(runs))
     n = cfg["mem_reps"]
     res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
     res["B_minus_A_s"] = {k: res["B"]["breakdown_s"][k]["median"] - res["A"]["breakdown_s"][k]["median"]
