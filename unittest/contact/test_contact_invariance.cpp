@@ -10,13 +10,10 @@
 #include "membrane_contact.h"
 #include "neigh_list.h"
 #include "pair.h"
-#include "pair_granular.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -176,13 +173,14 @@ INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
 // LAMMPS 4Feb2025's pair granular sets its global cutoff (the optional
 // pair_style argument, -1 without it) only in settings(), which read_restart
 // does not call: the pair that read_restart makes took it from whatever its
-// memory held.  Garbage > 0 became the pair cutoff; on several ranks with
-// different garbage, the ranks disagreed on the neighbor bins and hung in
-// Verlet::setup (RestartEqualsContinuousRun/granular above, about one run in
-// 100).  tools/patches/lammps-pair-granular-cutoff.patch sets it in the
-// constructor.  Here the pair's memory is made to hold garbage: blocks of its
-// size, filled with the double 1e-5 and freed just before read_restart, are
-// what glibc's per-size cache hands to the next allocation of that size.
+// memory held.  Any value but a negative one replaced the cutoff from the
+// radii; on several ranks with different values, the ranks disagreed on the
+// neighbor bins and hung in Verlet::setup (RestartEqualsContinuousRun/granular
+// above, about one run in 100).  tools/patches/lammps-pair-granular-cutoff.patch
+// sets it in the constructor.  Without the patch this test fails every time,
+// on 1 and 2 ranks: under the tests' MALLOC_PERTURB_ (new memory holds
+// 0x5a5a...: a cutoff of 1.7e127) with "Cannot use neighbor bins - box size
+// << cutoff", without it here with a cutoff of 0 (no contacts at all).
 TEST(PairGranularRestart, CutoffIsTheOneBeforeTheRestart)
 {
   const std::string file =
@@ -197,18 +195,6 @@ TEST(PairGranularRestart, CutoffIsTheOneBeforeTheRestart)
   }
   ASSERT_NEAR(cut, 0.9e-3, 1e-12) << "the cutoff of pair granular is the largest diameter";
   Lmp l(MPI_COMM_WORLD);
-  {
-    const size_t size = sizeof(LAMMPS_NS::PairGranular);
-    const double garbage = 1.0e-5;
-    std::vector<void *> blocks;
-    for (int k = 0; k < 7; k++) {
-      auto *b = (char *) malloc(size);
-      for (size_t m = 0; m + sizeof(double) <= size; m += sizeof(double))
-        memcpy(b + m, &garbage, sizeof(double));
-      blocks.push_back(b);
-    }
-    for (auto *b : blocks) free(b);
-  }
   l.cmd("read_restart " + file);
   l.cmd(AFTER_READ_RESTART);
   l.cmd("run 0 post no");
