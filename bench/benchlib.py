@@ -98,6 +98,15 @@ def parse_runs(logfile):
     return runs
 
 
+def interleaved(items, reps):
+    """(rep, item) for reps repetitions of items, the order reversed every
+    other repetition, so that a drift of the shared machine's speed falls on
+    every item alike"""
+    for rep in range(reps):
+        for item in (items if rep % 2 == 0 else items[::-1]):
+            yield rep, item
+
+
 def stats(values):
     v = sorted(values)
     return {"median": statistics.median(v), "min": v[0], "max": v[-1], "n": len(v),

@@ -13,10 +13,10 @@ each); every compression is stored in bench/build/ as it ends, so a run
 that is stopped goes on where it was when started again.
 Packings are made once with LAMMPS itself (bench/packing/) and kept in
 bench/build/ (git-ignored); results go to bench/results/*.json and *.png."""
-import argparse, json, os, shutil, subprocess, sys, time
+import argparse, os, subprocess, sys, time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import (BENCH, BUILD, LMP, RESULTS, ROOT, commit, lammps, machine, parse_runs,
-                      stats, write_json)
+from benchlib import (BENCH, BUILD, LMP, RESULTS, ROOT, commit, interleaved, lammps, machine,
+                      parse_runs, stats, write_json)
 sys.path.insert(0, os.path.join(BENCH, "contact"))
 import bench_contact
 for _d in ("accuracy", "stability", "skip", "scaling"):
@@ -125,6 +125,11 @@ def summarize_variants(runs):
             for v, rs in runs.items()}
 
 
+def on_top_percent(runs, top, base):
+    """100 (loop time of top / that of base - 1) per repetition"""
+    return stats([100 * (t["loop"] / b["loop"] - 1) for t, b in zip(runs[top], runs[base])])
+
+
 def bench_membrane(cfg, meta, paper_prep=None):
     data, ztop = carve(cfg["N"], cfg["R"], cfg["H"])
     ngr = int(open(data).read().split(" atoms")[0].split()[-1])
@@ -134,14 +139,13 @@ def bench_membrane(cfg, meta, paper_prep=None):
     variants = ["A", "A2", "B"]
     runs = {v: [] for v in variants}
     cmds = {}
-    for rep in range(cfg["mem_reps"]):
-        for v in (variants if rep % 2 == 0 else variants[::-1]):
-            log = os.path.join(BUILD, "log.membrane.%s.%s.%d" % (cfg["tag"], v, rep))
-            cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_cost"), log, variables={
-                "variant": v, "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop,
-                "R": cfg["R"], "nwarm": cfg["mem_warm"], "nsteps": cfg["mem_steps"]})
-            cmds[v] = "cd bench/build && " + cmd
-            runs[v].append([r for r in parse_runs(log) if r["label"] == v][0])
+    for rep, v in interleaved(variants, cfg["mem_reps"]):
+        log = os.path.join(BUILD, "log.membrane.%s.%s.%d" % (cfg["tag"], v, rep))
+        cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_cost"), log, variables={
+            "variant": v, "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop,
+            "R": cfg["R"], "nwarm": cfg["mem_warm"], "nsteps": cfg["mem_steps"]})
+        cmds[v] = "cd bench/build && " + cmd
+        runs[v].append([r for r in parse_runs(log) if r["label"] == v][0])
     res = {"grains": ngr, "membrane_nodes": nodes, "membrane_data": os.path.basename(mem),
            "upper_platen_z": ztop, "steps_per_run": cfg["mem_steps"],
            "warmup_steps": cfg["mem_warm"], "repetitions": cfg["mem_reps"],
@@ -151,9 +155,9 @@ def bench_membrane(cfg, meta, paper_prep=None):
                "B": "grains + membrane (bond membrane, fix membrane/pressure 500 Pa, nodes nve, grain-node contacts, node-node excluded) + 2 platens"}}
     res.update(summarize_variants(runs))
     n = cfg["mem_reps"]
-    res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
-    res["membrane_on_top_of_A2_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A2"][k]["loop"] - 1) for k in range(n)])
-    res["hybrid_style_percent"] = stats([100 * (runs["A2"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
+    res["membrane_on_top_percent"] = on_top_percent(runs, "B", "A")
+    res["membrane_on_top_of_A2_percent"] = on_top_percent(runs, "B", "A2")
+    res["hybrid_style_percent"] = on_top_percent(runs, "A2", "A")
     res["target_percent"] = 25
     res["target_met"] = res["membrane_on_top_percent"]["median"] <= 25
     if paper_prep and all(os.path.isfile(os.path.join(paper_prep, f)) for f in ("prep.restart", "prep.vars")):
@@ -202,22 +206,20 @@ def bench_membrane_paper(cfg, prep):
     variants = ["A", "B"]
     runs = {v: [] for v in variants}
     cmds = {}
-    for rep in range(cfg["mem_reps"]):
-        for v in (variants if rep % 2 == 0 else variants[::-1]):
-            log = os.path.join(BUILD, "log.membrane_paper.%s.%d" % (v, rep))
-            cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_relaxed"), log, cwd=tri, variables={
-                "variant": v, "prep": os.path.abspath(prep), "scale": "paper",
-                "nwarm": cfg["memp_warm"], "nsteps": cfg["memp_steps"]})
-            cmds[v] = "cd examples/triaxial && " + cmd.replace(ROOT + "/", "")
-            runs[v].append(parse_runs(log)[-1])
+    for rep, v in interleaved(variants, cfg["mem_reps"]):
+        log = os.path.join(BUILD, "log.membrane_paper.%s.%d" % (v, rep))
+        cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_relaxed"), log, cwd=tri, variables={
+            "variant": v, "prep": os.path.abspath(prep), "scale": "paper",
+            "nwarm": cfg["memp_warm"], "nsteps": cfg["memp_steps"]})
+        cmds[v] = "cd examples/triaxial && " + cmd.replace(ROOT + "/", "")
+        runs[v].append(parse_runs(log)[-1])
     res = {"scene": "bench/membrane/in.membrane_relaxed from %s/prep.restart" % os.path.relpath(prep, ROOT),
            "atoms": {v: runs[v][0]["atoms"] for v in variants}, "steps_per_run": cfg["memp_steps"],
            "warmup_steps": cfg["memp_warm"], "repetitions": cfg["mem_reps"], "commands": cmds,
            "variants": {"A": "the membrane's nodes deleted, grains in fix platen zcylinder Rc",
                         "B": "the membrane as in.run has it"}}
     res.update(summarize_variants(runs))
-    n = cfg["mem_reps"]
-    res["membrane_on_top_percent"] = stats([100 * (runs["B"][k]["loop"] / runs["A"][k]["loop"] - 1) for k in range(n)])
+    res["membrane_on_top_percent"] = on_top_percent(runs, "B", "A")
     res["B_minus_A_s"] = {k: res["B"]["breakdown_s"][k]["median"] - res["A"]["breakdown_s"][k]["median"]
                           for k in ("Pair", "Bond", "Neigh", "Modify")}
     return res

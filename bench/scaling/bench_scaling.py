@@ -38,7 +38,7 @@ import os, shutil, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import BUILD, ROOT, lammps, parse_runs, stats  # noqa: E402
+from benchlib import BUILD, ROOT, interleaved, lammps, parse_runs, stats  # noqa: E402
 
 CONFIGS = [("1 rank", dict(np=1, nthreads=1, extra=None)),
            ("2 ranks", dict(np=2, nthreads=1, extra=None)),
@@ -67,12 +67,11 @@ def interleave(cfg, one, log):
     the runs per configuration and the last command of each"""
     runs = {c: [] for c, _ in CONFIGS}
     cmds = {}
-    for rep in range(cfg["sc_reps"]):
-        for name, kw in (CONFIGS if rep % 2 == 0 else CONFIGS[::-1]):
-            cmds[name], r = one(name, kw, rep)
-            runs[name].append(r)
-            log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
-                                                                             r.get("cpu_percent", 0)))
+    for rep, (name, kw) in interleaved(CONFIGS, cfg["sc_reps"]):
+        cmds[name], r = one(name, kw, rep)
+        runs[name].append(r)
+        log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
+                                                                         r.get("cpu_percent", 0)))
     return runs, cmds
 
 
