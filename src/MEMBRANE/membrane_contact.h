@@ -223,7 +223,9 @@ namespace MembraneContact {
                                   double *torj, double &fnout, double *fsout, Energy *en = nullptr)
   {
     const double r = sqrt(rsq);
-    const double rinv = 1.0 / r;
+    // 1/r as r * (1/r^2): the division starts with the sqrt instead of
+    // after it (measured 2-3 % of the pair loop, bench/README.md)
+    const double rinv = r * (1.0 / rsq);
     const double delta = radi + radj - r;
     const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
 
