@@ -5,7 +5,7 @@
 # interleaved (timings on this shared machine scatter by +-20 % between
 # processes and segments; only interleaved medians over many segments tell
 # 5 % apart).
-#   bench/contact/ab/build_variant.sh TAG SRCDIR [OUTDIR]
+#   [AB_FLAGS="-O3 ..."] bench/contact/ab/build_variant.sh TAG SRCDIR [OUTDIR]
 # SRCDIR holds pair_gran_fazekas_history.{h,cpp}, membrane_contact.h and
 # membrane_compile.h (a copy of src/MEMBRANE with the change to try); the
 # plugin OUTDIR/ab_TAG.so (default bench/build/ab) registers
@@ -35,7 +35,7 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
 }
 EOT
 MPI=$(mpicxx --showme:incdirs 2>/dev/null | sed 's/\([^ ]*\)/-I\1/g')
-g++ -O3 -DNDEBUG -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -std=gnu++17 -DLAMMPS_SMALLBIG \
+g++ ${AB_FLAGS:--O3} -DNDEBUG -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -std=gnu++17 -DLAMMPS_SMALLBIG \
   -DLMP_PLUGIN_MEMBRANE -DOMPI_SKIP_MPICXX -DMPICH_SKIP_MPICXX -I"$L" -I"$L/GRANULAR" -I"$L/MOLECULE" \
   -I"$L/OPENMP" -I. $MPI -shared -o "$OUT/ab_$T.so" plug.cpp pair_gran_fazekas_history.cpp
 echo "$OUT/ab_$T.so: pair_style gran/$T/history"

@@ -1,0 +1,159 @@
+/* ----------------------------------------------------------------------
+   A/B harness for the pair loop (issue 3): the command
+
+     pair_bench N [REF]
+
+   times the compute() of each sub-style of the current pair_style hybrid
+   (or of the one pair style) N times, the styles alternating call by call
+   (order reversed every other round), each call from the same state: the
+   contact history (touch flags and values of the style's fix
+   NEIGH_HISTORY) is restored and forces and torques are zeroed before each
+   call, outside the timed region.  It prints per style the minimum and
+   median call time and the median of the per-round ratios to style REF
+   (default 0) with their 10-90 % range: the machine's speed drifts by
+   +-20 % over seconds on this shared machine, adjacent ~ms calls see the
+   same speed.  Needs a run 0 first (lists and histories).  Built as a
+   plugin by pair_bench.sh; input from pb_input.py; a measurement tool,
+   not part of the package.
+------------------------------------------------------------------------- */
+
+#include "atom.h"
+#include "comm.h"
+#include "command.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "lammpsplugin.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair.h"
+#include "pair_gran_hooke_history.h"
+#include "pair_hybrid.h"
+#include "utils.h"
+#include "version.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+class PairBench : public Command {
+ public:
+  PairBench(LAMMPS *lmp) : Command(lmp) {}
+  // the contact history fix of a granular pair (a protected member)
+  struct Access : PairGranHookeHistory {
+    static FixNeighHistory *fix(PairGranHookeHistory *p) { return p->*(&Access::fix_history); }
+  };
+
+  struct HybridAccess : PairHybrid {
+    static int count(PairHybrid *p) { return p->*(&HybridAccess::nstyles); }
+    static Pair *style(PairHybrid *p, int m) { return (p->*(&HybridAccess::styles))[m]; }
+    static const char *keyword(PairHybrid *p, int m) { return (p->*(&HybridAccess::keywords))[m]; }
+  };
+
+  struct Snapshot {
+    std::string name;
+    Pair *pair;
+    FixNeighHistory *fh;
+    int dnum;
+    std::vector<int> flags;
+    std::vector<double> values;
+    std::vector<double> t;
+    void restore() const
+    {
+      NeighList *list = pair->list;
+      size_t pf = 0, pv = 0;
+      for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii], jnum = list->numneigh[i];
+        memcpy(fh->firstflag[i], &flags[pf], sizeof(int) * jnum);
+        memcpy(fh->firstvalue[i], &values[pv], sizeof(double) * dnum * jnum);
+        pf += jnum;
+        pv += (size_t) dnum * jnum;
+      }
+    }
+  };
+
+  void command(int narg, char **arg) override
+  {
+    if (narg < 1 || narg > 2) error->all(FLERR, "Illegal pair_bench command");
+    const int n = utils::inumeric(FLERR, arg[0], false, lmp);
+    const int ref = narg > 1 ? utils::inumeric(FLERR, arg[1], false, lmp) : 0;
+    std::vector<std::pair<std::string, Pair *>> pairs;
+    if (auto *hy = dynamic_cast<PairHybrid *>(force->pair))
+      for (int m = 0; m < HybridAccess::count(hy); m++)
+        pairs.emplace_back(HybridAccess::keyword(hy, m), HybridAccess::style(hy, m));
+    else
+      pairs.emplace_back(force->pair_style, force->pair);
+    std::vector<Snapshot> snap;
+    for (auto &np : pairs) {
+      Pair *p = np.second;
+      auto *g = dynamic_cast<PairGranHookeHistory *>(p);
+      if (!g || !p->list)
+        error->all(FLERR, "pair_bench: a granular history pair style, after run 0");
+      Snapshot s{np.first, p, Access::fix(g), 0, {}, {}, std::vector<double>(n)};
+      s.dnum = s.fh->get_dnum();
+      NeighList *list = p->list;
+      for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii], jnum = list->numneigh[i];
+        s.flags.insert(s.flags.end(), s.fh->firstflag[i], s.fh->firstflag[i] + jnum);
+        s.values.insert(s.values.end(), s.fh->firstvalue[i], s.fh->firstvalue[i] + s.dnum * jnum);
+      }
+      snap.push_back(std::move(s));
+    }
+    const int nall = atom->nlocal + atom->nghost;
+    const int ns = snap.size();
+    if (ref < 0 || ref >= ns) error->all(FLERR, "pair_bench: reference index out of range");
+    // the styles alternate call by call (order reversed every other call):
+    // each sees the same machine on average, and adjacent calls' ratios
+    // cancel the drift of the machine's speed
+    for (int k = 0; k < n; k++)
+      for (int q = 0; q < ns; q++) {
+        Snapshot &s = snap[k % 2 ? ns - 1 - q : q];
+        s.restore();
+        memset(&atom->f[0][0], 0, sizeof(double) * 3 * nall);
+        if (atom->torque) memset(&atom->torque[0][0], 0, sizeof(double) * 3 * nall);
+        const auto t0 = std::chrono::steady_clock::now();
+        s.pair->compute(0, 0);
+        const auto t1 = std::chrono::steady_clock::now();
+        s.t[k] = std::chrono::duration<double, std::milli>(t1 - t0).count();
+      }
+    for (int q = 0; q < ns; q++) {
+      Snapshot &s = snap[q];
+      long contacts = 0;
+      for (int v : s.flags) contacts += v != 0;
+      std::vector<double> r(n), t = s.t;
+      for (int k = 0; k < n; k++) r[k] = s.t[k] / snap[ref].t[k];
+      std::sort(t.begin(), t.end());
+      std::sort(r.begin(), r.end());
+      if (comm->me == 0)
+        utils::logmesg(lmp,
+                       "@PB {} {} min_ms {:.4f} median_ms {:.4f} ratio_to_ref {:.4f} [{:.4f} "
+                       "{:.4f}] neighbours {} contacts {} dnum {}\n",
+                       q, s.name, t[0], t[n / 2], r[n / 2], r[n / 10], r[n - 1 - n / 10],
+                       s.flags.size(), contacts, s.dnum);
+    }
+  }
+};
+Command *creator(LAMMPS *lmp)
+{
+  return new PairBench(lmp);
+}
+}    // namespace
+
+extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
+                                                                         void *regfunc)
+{
+  lammpsplugin_t p;
+  p.version = LAMMPS_VERSION;
+  p.style = "command";
+  p.name = "pair_bench";
+  p.info = "pair compute timing harness";
+  p.author = "MEMBRANE developers";
+  p.creator.v1 = (lammpsplugin_factory1 *) &creator;
+  p.handle = handle;
+  (*(lammpsplugin_regfunc) regfunc)(&p, lmp);
+}
