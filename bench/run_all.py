@@ -324,10 +324,10 @@ def main():
         os.environ["BENCH_FRESH"] = "1"
     if a.quick:
         cfg = dict(tag="quick", sfx="_quick", N=3375, R=5.25e-3, H=23e-3, c_steps=200, c_reps=3,
-                   mem_warm=100, mem_steps=500, mem_reps=3, pl_steps=300, pl_reps=3)
+                   pb_warm=300, pb_rounds=400, mem_warm=100, mem_steps=500, mem_reps=3, pl_steps=300, pl_reps=3)
     else:
         cfg = dict(tag="full", sfx="", N=27000, R=10.5e-3, H=46e-3, c_steps=100, c_reps=3,
-                   mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4,
+                   pb_warm=300, pb_rounds=300, mem_warm=200, mem_steps=1000, mem_reps=3, pl_steps=300, pl_reps=4,
                    memp_warm=100, memp_steps=1000)
     meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), os.path.realpath(LMP)),
             "lammps_built": time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(os.path.realpath(LMP)))) if os.path.exists(LMP) else None,
@@ -342,6 +342,7 @@ def main():
         print("contact benchmark ...", flush=True)
         data, _ = packing("box", cfg["N"])
         out = bench_contact.run(data, cfg["tag"], cfg["c_steps"], cfg["c_reps"])
+        out["pair_compute_1rank"] = bench_contact.pair_compute(data, cfg["tag"], cfg["pb_warm"], cfg["pb_rounds"])
         out["targets"] = bench_contact.targets(out)
         out.update(meta)
         out["ratio_vs_gran_hertz_history"] = out["configs"]["1rank"]["ratio_vs_gran_hertz_history"]["median"]
@@ -358,6 +359,11 @@ def main():
                              ("speedup_vs_granular_hertz_linear_history", "")):
                 x = r[key]
                 summary.append(("contact %s: %s" % (c, key), "%.2f [%.2f, %.2f]" % (x["median"], x["min"], x["max"]), tgt))
+        pc = out["pair_compute_1rank"]["styles"]
+        for st, tgt in (("fazekas", "<= 0.8"), ("fazekas_literal", ""), ("granular_fazekas", "")):
+            x = pc[st]["ratio_vs_hertz_history"]
+            summary.append(("contact pair compute alone, 1 rank: %s / hertz_history" % st,
+                            "%.3f [%.3f, %.3f]" % (x["median"], x["p10"], x["p90"]), tgt))
     if "membrane" in todo:
         print("membrane benchmark ...", flush=True)
         r = bench_membrane(cfg, meta, None if a.quick else a.paper_prep)

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    A/B harness for the pair loop (issue 3): the command
 
-     pair_bench N [REF]
+     pair_bench N [REF [file PATH]]
 
    times the compute() of each sub-style of the current pair_style hybrid
    (or of the one pair style) N times, the styles alternating call by call
@@ -12,7 +12,8 @@
    median call time and the median of the per-round ratios to style REF
    (default 0) with their 10-90 % range: the machine's speed drifts by
    +-20 % over seconds on this shared machine, adjacent ~ms calls see the
-   same speed.  Needs a run 0 first (lists and histories).  Built as a
+   same speed.  With file PATH, every call's time is written there (a row
+   per round, a column per style).  Needs a run 0 first (lists and histories).  Built as a
    plugin by pair_bench.sh; input from pb_input.py; a measurement tool,
    not part of the package.
 ------------------------------------------------------------------------- */
@@ -21,19 +22,20 @@
 #include "comm.h"
 #include "command.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "lammpsplugin.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "pair.h"
-#include "pair_gran_hooke_history.h"
 #include "pair_hybrid.h"
 #include "utils.h"
 #include "version.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -44,11 +46,6 @@ namespace {
 class PairBench : public Command {
  public:
   PairBench(LAMMPS *lmp) : Command(lmp) {}
-  // the contact history fix of a granular pair (a protected member)
-  struct Access : PairGranHookeHistory {
-    static FixNeighHistory *fix(PairGranHookeHistory *p) { return p->*(&Access::fix_history); }
-  };
-
   struct HybridAccess : PairHybrid {
     static int count(PairHybrid *p) { return p->*(&HybridAccess::nstyles); }
     static Pair *style(PairHybrid *p, int m) { return (p->*(&HybridAccess::styles))[m]; }
@@ -79,9 +76,15 @@ class PairBench : public Command {
 
   void command(int narg, char **arg) override
   {
-    if (narg < 1 || narg > 2) error->all(FLERR, "Illegal pair_bench command");
+    if (narg < 1 || narg > 4 || narg == 3) error->all(FLERR, "Illegal pair_bench command");
     const int n = utils::inumeric(FLERR, arg[0], false, lmp);
     const int ref = narg > 1 ? utils::inumeric(FLERR, arg[1], false, lmp) : 0;
+    std::string file;
+    if (narg == 4) {
+      if (strcmp(arg[2], "file") != 0) error->all(FLERR, "Illegal pair_bench command: {}", arg[2]);
+      file = arg[3];
+    }
+    if (n < 1) error->all(FLERR, "pair_bench: N must be >= 1");
     std::vector<std::pair<std::string, Pair *>> pairs;
     if (auto *hy = dynamic_cast<PairHybrid *>(force->pair))
       for (int m = 0; m < HybridAccess::count(hy); m++)
@@ -91,10 +94,15 @@ class PairBench : public Command {
     std::vector<Snapshot> snap;
     for (auto &np : pairs) {
       Pair *p = np.second;
-      auto *g = dynamic_cast<PairGranHookeHistory *>(p);
-      if (!g || !p->list)
-        error->all(FLERR, "pair_bench: a granular history pair style, after run 0");
-      Snapshot s{np.first, p, Access::fix(g), 0, {}, {}, std::vector<double>(n)};
+      FixNeighHistory *fh = nullptr;
+      for (Fix *fix : modify->get_fix_by_style("^NEIGH_HISTORY")) {
+        auto *h = dynamic_cast<FixNeighHistory *>(fix);
+        if (h && h->pair == p) fh = h;
+      }
+      if (!fh || !p->list)
+        error->all(FLERR, "pair_bench: {} is not a pair style with contact history (or no run 0)",
+                   np.first);
+      Snapshot s{np.first, p, fh, 0, {}, {}, std::vector<double>(n)};
       s.dnum = s.fh->get_dnum();
       NeighList *list = p->list;
       for (int ii = 0; ii < list->inum; ii++) {
@@ -121,6 +129,18 @@ class PairBench : public Command {
         const auto t1 = std::chrono::steady_clock::now();
         s.t[k] = std::chrono::duration<double, std::milli>(t1 - t0).count();
       }
+    if (!file.empty() && comm->me == 0) {
+      FILE *fp = fopen(file.c_str(), "w");
+      if (!fp) error->one(FLERR, "pair_bench: cannot open {}", file);
+      fprintf(fp, "# pair_bench: one row per round, the compute() time in ms of each style\n#");
+      for (auto &s : snap) fprintf(fp, " %s", s.name.c_str());
+      fprintf(fp, "\n");
+      for (int k = 0; k < n; k++) {
+        for (auto &s : snap) fprintf(fp, " %.6f", s.t[k]);
+        fprintf(fp, "\n");
+      }
+      fclose(fp);
+    }
     for (int q = 0; q < ns; q++) {
       Snapshot &s = snap[q];
       long contacts = 0;

@@ -31,7 +31,7 @@ S = {"hz": ("gran/hertz/history " + HZ, ""), "faz": ("gran/fazekas/history", FAZ
 L = ["plugin load %s" % os.path.join(pdir, "pair_bench.so")]
 L += ["plugin load %s" % os.path.join(pdir, "ab_%s.so" % t) for t in tags if t not in S]
 L += ["units si", "atom_style sphere", "atom_modify map array", "comm_modify vel yes",
-      "newton on", "boundary p p p", "read_data %s" % data, "timestep 1e-6",
+      "newton %s" % os.environ.get("PB_NEWTON", "on"), "boundary p p p", "read_data %s" % data, "timestep 1e-6",
       "neighbor 0.1e-3 bin", "neigh_modify delay 0 every 1 check yes",
       "fix nve all nve/sphere", "thermo %d" % max(warm, 1), "thermo_style custom step ke press"]
 
