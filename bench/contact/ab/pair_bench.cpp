@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    A/B harness for the pair loop (issue 3): the command
 
-     pair_bench N [REF [file PATH]]
+     pair_bench N [REF] [file PATH] [flush MB]
 
    times the compute() of each sub-style of the current pair_style hybrid
    (or of the one pair style) N times, the styles alternating call by call
@@ -13,7 +13,9 @@
    (default 0) with their 10-90 % range: the machine's speed drifts by
    +-20 % over seconds on this shared machine, adjacent ~ms calls see the
    same speed.  With file PATH, every call's time is written there (a row
-   per round, a column per style).  Needs a run 0 first (lists and histories).  Built as a
+   per round, a column per style).  With flush MB, MB megabytes are
+   written before each call (after the restore), which evicts the caches
+   as the rest of a step does.  Needs a run 0 first (lists and histories).  Built as a
    plugin by pair_bench.sh; input from pb_input.py; a measurement tool,
    not part of the package.
 ------------------------------------------------------------------------- */
@@ -34,6 +36,7 @@
 #include "version.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -76,14 +79,23 @@ class PairBench : public Command {
 
   void command(int narg, char **arg) override
   {
-    if (narg < 1 || narg > 4 || narg == 3) error->all(FLERR, "Illegal pair_bench command");
+    if (narg < 1) error->all(FLERR, "Illegal pair_bench command");
     const int n = utils::inumeric(FLERR, arg[0], false, lmp);
-    const int ref = narg > 1 ? utils::inumeric(FLERR, arg[1], false, lmp) : 0;
+    int ref = 0, iarg = 1;
+    if (narg > 1 && isdigit(arg[1][0])) ref = utils::inumeric(FLERR, arg[iarg++], false, lmp);
     std::string file;
-    if (narg == 4) {
-      if (strcmp(arg[2], "file") != 0) error->all(FLERR, "Illegal pair_bench command: {}", arg[2]);
-      file = arg[3];
+    size_t flush = 0;
+    while (iarg < narg) {
+      if (strcmp(arg[iarg], "file") == 0 && iarg + 1 < narg) {
+        file = arg[iarg + 1];
+      } else if (strcmp(arg[iarg], "flush") == 0 && iarg + 1 < narg) {
+        flush = (size_t) utils::numeric(FLERR, arg[iarg + 1], false, lmp) * 1024 * 1024;
+      } else
+        error->all(FLERR, "Illegal pair_bench command: {}", arg[iarg]);
+      iarg += 2;
     }
+    std::vector<char> junk(flush);
+    volatile char *jp = junk.data();
     if (n < 1) error->all(FLERR, "pair_bench: N must be >= 1");
     std::vector<std::pair<std::string, Pair *>> pairs;
     if (auto *hy = dynamic_cast<PairHybrid *>(force->pair))
@@ -122,6 +134,11 @@ class PairBench : public Command {
       for (int q = 0; q < ns; q++) {
         Snapshot &s = snap[k % 2 ? ns - 1 - q : q];
         s.restore();
+        // evict the caches: the other work of a step touches more memory
+        // than the caches hold
+        // (a read-modify-write of every line: a large memset writes around
+        // the caches)
+        for (size_t b = 0; b < flush; b += 64) jp[b] = jp[b] + 1;
         memset(&atom->f[0][0], 0, sizeof(double) * 3 * nall);
         if (atom->torque) memset(&atom->torque[0][0], 0, sizeof(double) * 3 * nall);
         const auto t0 = std::chrono::steady_clock::now();
