@@ -30,6 +30,7 @@
 #include "lammpsplugin.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "pair_hybrid.h"
 #include "utils.h"
@@ -46,6 +47,15 @@
 using namespace LAMMPS_NS;
 
 namespace {
+// states kept by 'pair_bench save' for 'pair_bench N ... states'
+struct State {
+  bigint builds;    // neighbor->ncalls when saved
+  std::vector<double> x, v, omega;
+  std::vector<std::vector<int>> flags;
+  std::vector<std::vector<double>> values;
+};
+std::vector<State> saved;
+
 class PairBench : public Command {
  public:
   PairBench(LAMMPS *lmp) : Command(lmp) {}
@@ -63,14 +73,25 @@ class PairBench : public Command {
     std::vector<int> flags;
     std::vector<double> values;
     std::vector<double> t;
-    void restore() const
+    void capture(std::vector<int> &fl, std::vector<double> &va) const
+    {
+      NeighList *list = pair->list;
+      fl.clear();
+      va.clear();
+      for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii], jnum = list->numneigh[i];
+        fl.insert(fl.end(), fh->firstflag[i], fh->firstflag[i] + jnum);
+        va.insert(va.end(), fh->firstvalue[i], fh->firstvalue[i] + dnum * jnum);
+      }
+    }
+    void restore(const std::vector<int> &fl, const std::vector<double> &va) const
     {
       NeighList *list = pair->list;
       size_t pf = 0, pv = 0;
       for (int ii = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii], jnum = list->numneigh[i];
-        memcpy(fh->firstflag[i], &flags[pf], sizeof(int) * jnum);
-        memcpy(fh->firstvalue[i], &values[pv], sizeof(double) * dnum * jnum);
+        memcpy(fh->firstflag[i], &fl[pf], sizeof(int) * jnum);
+        memcpy(fh->firstvalue[i], &va[pv], sizeof(double) * dnum * jnum);
         pf += jnum;
         pv += (size_t) dnum * jnum;
       }
@@ -80,7 +101,9 @@ class PairBench : public Command {
   void command(int narg, char **arg) override
   {
     if (narg < 1) error->all(FLERR, "Illegal pair_bench command");
-    const int n = utils::inumeric(FLERR, arg[0], false, lmp);
+    const bool save = strcmp(arg[0], "save") == 0;
+    const int n = save ? 1 : utils::inumeric(FLERR, arg[0], false, lmp);
+    bool use_states = false;
     int ref = 0, iarg = 1;
     if (narg > 1 && isdigit(arg[1][0])) ref = utils::inumeric(FLERR, arg[iarg++], false, lmp);
     std::string file;
@@ -90,6 +113,9 @@ class PairBench : public Command {
         file = arg[iarg + 1];
       } else if (strcmp(arg[iarg], "flush") == 0 && iarg + 1 < narg) {
         flush = (size_t) utils::numeric(FLERR, arg[iarg + 1], false, lmp) * 1024 * 1024;
+      } else if (strcmp(arg[iarg], "states") == 0) {
+        use_states = true;
+        iarg -= 1;
       } else
         error->all(FLERR, "Illegal pair_bench command: {}", arg[iarg]);
       iarg += 2;
@@ -116,24 +142,61 @@ class PairBench : public Command {
                    np.first);
       Snapshot s{np.first, p, fh, 0, {}, {}, std::vector<double>(n)};
       s.dnum = s.fh->get_dnum();
-      NeighList *list = p->list;
-      for (int ii = 0; ii < list->inum; ii++) {
-        const int i = list->ilist[ii], jnum = list->numneigh[i];
-        s.flags.insert(s.flags.end(), s.fh->firstflag[i], s.fh->firstflag[i] + jnum);
-        s.values.insert(s.values.end(), s.fh->firstvalue[i], s.fh->firstvalue[i] + s.dnum * jnum);
-      }
+      s.capture(s.flags, s.values);
       snap.push_back(std::move(s));
     }
     const int nall = atom->nlocal + atom->nghost;
     const int ns = snap.size();
+    auto grab = [&](std::vector<double> &dst, double **a) {
+      dst.assign(&a[0][0], &a[0][0] + 3 * nall);
+    };
+    if (save) {
+      // the state after a 'run 1': positions, velocities, angular velocities
+      // (owned and ghost atoms) and every style's history; the list must be
+      // the one of the states saved before (no neighbour list build between)
+      State st;
+      st.builds = neighbor->ncalls;
+      grab(st.x, atom->x);
+      grab(st.v, atom->v);
+      grab(st.omega, atom->omega);
+      for (auto &sn : snap) {
+        st.flags.push_back(sn.flags);
+        st.values.push_back(sn.values);
+      }
+      if (!saved.empty() &&
+          (saved[0].builds != st.builds || saved[0].x.size() != st.x.size() ||
+           saved[0].flags.size() != st.flags.size() ||
+           saved[0].flags[0].size() != st.flags[0].size()))
+        error->all(FLERR,
+                   "pair_bench save: the atoms or the neighbour list changed since the "
+                   "first saved state (a list build in between)");
+      saved.push_back(std::move(st));
+      utils::logmesg(lmp, "@PB saved state {}\n", saved.size());
+      return;
+    }
+    if (use_states && saved.empty()) error->all(FLERR, "pair_bench states: no saved state");
+    if (use_states &&
+        (saved[0].builds != neighbor->ncalls || saved[0].x.size() != (size_t) 3 * nall ||
+         saved[0].flags.size() != (size_t) ns || saved[0].flags[0].size() != snap[0].flags.size()))
+      error->all(FLERR, "pair_bench states: the atoms or the neighbour list changed since save");
     if (ref < 0 || ref >= ns) error->all(FLERR, "pair_bench: reference index out of range");
     // the styles alternate call by call (order reversed every other call):
     // each sees the same machine on average, and adjacent calls' ratios
     // cancel the drift of the machine's speed
     for (int k = 0; k < n; k++)
       for (int q = 0; q < ns; q++) {
-        Snapshot &s = snap[k % 2 ? ns - 1 - q : q];
-        s.restore();
+        const int qq = k % 2 ? ns - 1 - q : q;
+        Snapshot &s = snap[qq];
+        if (use_states) {
+          // round k from saved state k % S: the branch predictor cannot
+          // learn one call's branch pattern by heart
+          const State &st = saved[k % saved.size()];
+          memcpy(&atom->x[0][0], st.x.data(), sizeof(double) * 3 * nall);
+          memcpy(&atom->v[0][0], st.v.data(), sizeof(double) * 3 * nall);
+          memcpy(&atom->omega[0][0], st.omega.data(), sizeof(double) * 3 * nall);
+          s.restore(st.flags[qq], st.values[qq]);
+        } else
+          s.restore(s.flags, s.values);
         // evict the caches: the other work of a step touches more memory
         // than the caches hold
         // (a read-modify-write of every line: a large memset writes around

@@ -50,5 +50,8 @@ styles = [style(t) for t in tags]
 L += ["pair_style hybrid/scaled " + " ".join("%s %s" % ("1.0" if k == 0 else "0.0", s[0])
                                              for k, s in enumerate(styles))]
 L += ["pair_coeff * * %s %s" % (s[0].split()[0], s[1]) for s in styles]
-L += ["run %d" % warm, "run 0 post no", "pair_bench %d %d" % (n, ref)]
+L += ["run %d" % warm, "run 0 post no"]
+nst = int(os.environ.get("PB_STATES", "0"))    # > 0: rounds cycle through that many states, a step apart
+L += ["run 1 pre no post no", "pair_bench save"] * nst
+L += ["pair_bench %d %d%s" % (n, ref, " states" if nst else "")]
 print("\n".join(L))
