@@ -16,6 +16,7 @@ endif()
 
 option(MEMBRANE_WITH_KSPACE "Also build LAMMPS's KSPACE package with FFTW3 (charged grains)" OFF)
 option(MEMBRANE_ENABLE_TESTING "Build the tests" ON)
+option(MEMBRANE_NATIVE "Build LAMMPS, the plugin and the tests for this machine's CPU (-march=native)" OFF)
 set(MEMBRANE_SANITIZE "" CACHE STRING "Sanitizers for the tests and plugin, e.g. address,undefined")
 
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (default: the pinned 4Feb2025 from Debian)")
@@ -41,6 +42,11 @@ if(MEMBRANE_WITH_KSPACE)
 else()
   set(_kspace OFF)
 endif()
+set(_native "")
+if(MEMBRANE_NATIVE)
+  set(_native --native)
+  add_compile_options(-march=native)
+endif()
 set(MEMBRANE_LAMMPS_BUILD "" CACHE PATH
   "Use this existing LAMMPS build (e.g. from tools/dev-build.sh) instead of the cached one")
 if(MEMBRANE_LAMMPS_BUILD)
@@ -53,7 +59,7 @@ if(MEMBRANE_LAMMPS_BUILD)
 else()
   add_custom_target(lammps_cached ALL
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lammps-build.sh --source ${LAMMPS_SOURCE_DIR}
-            --link ${CMAKE_BINARY_DIR} --kspace ${_kspace}
+            --link ${CMAKE_BINARY_DIR} --kspace ${_kspace} ${_native}
     BYPRODUCTS ${CMAKE_BINARY_DIR}/liblammps.so ${CMAKE_BINARY_DIR}/lmp
     COMMENT "LAMMPS + MEMBRANE (cached build, see tools/lammps-build.sh)"
     USES_TERMINAL)
@@ -61,7 +67,7 @@ else()
     # the same LAMMPS without MEMBRANE, to test the plugin as a user would load it
     add_custom_target(lammps_bare ALL
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/lammps-build.sh --source ${LAMMPS_SOURCE_DIR}
-              --link ${CMAKE_BINARY_DIR}/bare --kspace ${_kspace} --bare
+              --link ${CMAKE_BINARY_DIR}/bare --kspace ${_kspace} --bare ${_native}
       COMMENT "LAMMPS without MEMBRANE for the plugin test (cached build)"
       USES_TERMINAL)
     add_dependencies(lammps_bare lammps_cached)   # one LAMMPS build at a time

@@ -6,15 +6,18 @@
 # across keys because every path in the compile lines is relative to the cache
 # (ccache base_dir) and the package sources are copied inside the keyed dir.
 #
-# usage: tools/lammps-build.sh --source LAMMPS_SRC --link DIR [--kspace ON|OFF] [--jobs N] [--bare]
+# usage: tools/lammps-build.sh --source LAMMPS_SRC --link DIR [--kspace ON|OFF] [--jobs N] [--bare] [--native]
 # --bare builds the same LAMMPS without the MEMBRANE package (for testing
 # membraneplugin.so the way a user without MEMBRANE would load it); it shares
 # ccache objects with the package build because the compile lines are equal.
+# --native compiles LAMMPS for this machine's CPU (-march=native: AVX2/FMA/
+# AVX-512 where there are; not portable to older CPUs; results differ from
+# the default build at round-off, FMA); the resolved -march is in the key.
 # Leaves DIR/lmp, DIR/liblammps.so* and DIR/lammps-build pointing at the build.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 CACHE=${MEMBRANE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/membrane}
-SRC="" LINK="" KSPACE=OFF JOBS=$(nproc) BARE=0
+SRC="" LINK="" KSPACE=OFF JOBS=$(nproc) BARE=0 NATIVE=0
 while [ $# -gt 0 ]; do
   case $1 in
     --source) SRC=$2; shift 2 ;;
@@ -22,6 +25,7 @@ while [ $# -gt 0 ]; do
     --kspace) KSPACE=$2; shift 2 ;;
     --jobs) JOBS=$2; shift 2 ;;
     --bare) BARE=1; shift ;;
+    --native) NATIVE=1; shift ;;
     *) echo "lammps-build: ERROR: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -37,6 +41,11 @@ OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_SHARED_LIBS=ON -D BUILD_MPI=ON -D BUI
       -D PKG_GRANULAR=ON -D PKG_MOLECULE=ON -D PKG_PLUGIN=ON -D PKG_OPENMP=ON
       -D WITH_PNG=ON -D WITH_JPEG=ON -D WITH_FFMPEG=OFF -D WITH_GZIP=ON)
 if [ "$KSPACE" = ON ]; then OPTS+=(-D PKG_KSPACE=ON -D FFT=FFTW3); else OPTS+=(-D PKG_KSPACE=OFF); fi
+if [ "$NATIVE" = 1 ]; then
+  MARCH=$(c++ -march=native -Q --help=target 2>/dev/null | sed -n 's/^[[:space:]]*-march=[[:space:]]*\([^[:space:]]*\).*/\1/p' | head -1)
+  [ -n "$MARCH" ] || { echo "lammps-build: ERROR: --native: the compiler does not say what -march=native is" >&2; exit 2; }
+  OPTS+=(-D CMAKE_CXX_FLAGS=-march=native -D CMAKE_C_FLAGS=-march=native)
+fi
 
 if [ "$BARE" = 1 ]; then
   PKGFILES=cmake/membrane-in-lammps.cmake
@@ -49,8 +58,11 @@ else
 fi
 LMPVER=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h" | tr -d ' ')
 # the source's marker (tools/fetch-lammps.sh) carries the applied patches
-OPTHASH=$(printf '%s\n' "${OPTS[@]}" "$SRC" "$(cat "$SRC/.membrane-verified" 2>/dev/null)" \
-          "$(uname -m)" "$(c++ --version | head -1)" | sha256sum | cut -c1-8)
+# (and, with --native, the CPU it resolves to: a cache moved to another CPU
+# builds again)
+OPTHASH=$({ printf '%s\n' "${OPTS[@]}" "$SRC" "$(cat "$SRC/.membrane-verified" 2>/dev/null)" \
+            "$(uname -m)" "$(c++ --version | head -1)"; [ -z "${MARCH:-}" ] || printf '%s\n' "$MARCH"; } \
+          | sha256sum | cut -c1-8)
 KEY="lammps-${LMPVER}-${OPTHASH}-${PKGHASH}"
 BDIR=$CACHE/build/$KEY
 

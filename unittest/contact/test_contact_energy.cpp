@@ -137,9 +137,12 @@ TEST(ContactEnergy, ElasticCollisionConservesEnergySecondOrder)
   // velocity Verlet: the energy error of a collision is O(dt^2)
   EXPECT_GT(e1.maxerr / e2.maxerr, 3.0);
   EXPECT_LT(e1.maxerr / e2.maxerr, 5.5);
-  // nothing dissipates without dashpots and friction; the kinetic energy
-  // comes back, up to the integrator's error, which is O(dt^2)
-  EXPECT_EQ(e1.diss_end, 0.0);
+  // nothing dissipates without dashpots and friction (exactly 0 in the
+  // default build; compiled with FMA, -march=native, the tally's terms
+  // cancel to round-off only: 6e-25 J = 1e-18 E0 measured; a dissipating
+  // law would give >= 1e-6 E0); the kinetic energy comes back, up to the
+  // integrator's error, which is O(dt^2)
+  EXPECT_LE(fabs(e1.diss_end), 1e-12 * e1.e0);
   const double r1 = fabs(e1.ke_end - e1.e0), r2 = fabs(e2.ke_end - e2.e0);
   if (membrane_testing::rank() == 0)
     printf("elastic head-on: kinetic energy after the collision - before: %.3e E0 (dt 1us) %.3e "

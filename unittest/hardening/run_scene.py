@@ -293,7 +293,10 @@ def do_conservation(a, work, check):
               f"pV varies by {np.ptp(e['pV']):.3e} J, springs by {np.ptp(e['ebond']):.3e} J; contact energy max "
               f"{(e['epair'] + e['bot_el'] + e['top_el']).max():.3e} J, platen contacts max "
               f"{(e['bot_el'] + e['top_el']).max():.3e} J; dissipation/work tallies max {tallies:.1e}")
-        check(tallies == 0.0, f"conservation dt {dt:g}: nothing dissipated, no work by the platens")
+        # exactly 0 in the default build; with FMA (-march=native) the terms
+        # cancel to round-off only (1e-22 J measured, 1e-18 of kemax)
+        check(tallies <= 1e-12 * kemax, f"conservation dt {dt:g}: nothing dissipated, no work by "
+              f"the platens (tallies {tallies:.1e} J <= 1e-12 of the largest kinetic energy)")
     r = err[1e-6] / err[0.5e-6]
     check(err[1e-6] < 1e-3 * kemax, f"conservation: max |E - E0| {err[1e-6] / kemax:.2e} of the "
           f"largest kinetic energy at dt 1 us (< 1e-3)")

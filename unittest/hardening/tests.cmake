@@ -40,7 +40,13 @@ set_tests_properties(hardening_ranks PROPERTIES
 # use of uninitialised memory fails (Open MPI's own reports are suppressed
 # with its shipped suppression file)
 find_program(MEMBRANE_VALGRIND valgrind)
-if(MEMBRANE_VALGRIND)
+if(MEMBRANE_NATIVE)
+  # valgrind 3.19 (Debian 12) cannot decode AVX-512 instructions ("vex
+  # amd64->IR: unhandled instruction bytes: 0x62 ..."), which -march=native
+  # emits on such CPUs: the memory check belongs to the default build
+  message(STATUS "MEMBRANE: MEMBRANE_NATIVE=ON, hardening_valgrind is not registered "
+    "(valgrind cannot run AVX-512 code; the default build has it)")
+elseif(MEMBRANE_VALGRIND)
   add_test(NAME hardening_valgrind
     COMMAND ${MEMBRANE_PYTHON} ${_hdir}/run_valgrind.py --valgrind ${MEMBRANE_VALGRIND}
             --lmp ${LMP} --source ${CMAKE_SOURCE_DIR})
