@@ -402,6 +402,7 @@ int FixPlaten::setmask()
 
 void FixPlaten::init()
 {
+  MembraneContact::new_cache_epoch();    // masses may have changed since the last run
   dt = update->dt;
   model->dt = dt;
 

@@ -78,6 +78,13 @@ GranSubModTangentialFazekas::GranSubModTangentialFazekas(GranularModel *gm, LAMM
   size_history = MembraneContact::NHISTORY;
 }
 
+void GranSubModTangentialFazekas::init()
+{
+  // pair granular initialises its models at every run; fix wall/gran only
+  // once, fix platen at every run (FixPlaten::init)
+  MembraneContact::new_cache_epoch();
+}
+
 void GranSubModTangentialFazekas::coeffs_to_local()
 {
   k = coeffs[0];

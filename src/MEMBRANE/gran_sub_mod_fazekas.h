@@ -52,6 +52,7 @@ namespace Granular_NS {
   class GranSubModTangentialFazekas : public GranSubModTangential {
    public:
     GranSubModTangentialFazekas(class GranularModel *, class LAMMPS *);
+    void init() override;
     void coeffs_to_local() override;
     void calculate_forces() override;
 

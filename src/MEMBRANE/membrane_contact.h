@@ -34,6 +34,7 @@
 #ifndef LMP_MEMBRANE_CONTACT_H
 #define LMP_MEMBRANE_CONTACT_H
 
+#include <chrono>
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -47,10 +48,10 @@ namespace MembraneContact {
   };
 
   // per-contact history: the 3d tangential displacement xi, then the stable
-  // dashpot's coefficient cached when the contact forms (masses and
-  // coefficients are constant over a contact's life; the exponential is the
-  // most expensive part of the law) and the gt*dt it was computed for, so a
-  // change of gt or dt between runs recomputes it.  The cache is read with
+  // dashpot's coefficient cached when the contact forms (the exponential is
+  // the most expensive part of the law) and the key it was computed for
+  // (gt*dt*cache_scale()), so a change of gt, dt or of the masses between
+  // runs recomputes it; masses changed during a run (fix adapt) do not.  The cache is read with
   // fabs(): LAMMPS stores the partner's copy of a pair history negated.
   static constexpr int NHISTORY = 5;
 
@@ -75,6 +76,27 @@ namespace MembraneContact {
     return -mt * expm1(-a) / dt;
   }
 
+  /* the cache below is keyed with gt*dt times cache_scale(), which
+     new_cache_epoch() changes: the package's contact styles call it when
+     they are initialised (at every run), so masses set between runs reach
+     the contacts formed before them (recomputing gives the same value when
+     nothing changed: results do not depend on the scale).  The first epoch
+     comes from the clock, so a restart's keys do not match a new process's
+     by chance.  One scale per shared object (LAMMPS, the plugin). */
+
+  inline double &cache_scale()
+  {
+    static double scale = 1.0;
+    return scale;
+  }
+
+  inline void new_cache_epoch()
+  {
+    static unsigned epoch = (unsigned) std::chrono::steady_clock::now().time_since_epoch().count();
+    epoch = (epoch + 1u) & 0xfffffu;
+    cache_scale() = 1.0 + epoch * 0x1p-30;    // distinct keys for distinct epochs
+  }
+
   /* the effective dashpot of a contact with history h (NHISTORY values),
      from the cache or computed with meff() and cached */
 
@@ -82,7 +104,7 @@ namespace MembraneContact {
   static inline double contact_damping(double gt, double dt, int mode, double *h, MeffFn meff)
   {
     if (mode == LITERAL || gt == 0.0) return gt;
-    const double key = gt * dt;
+    const double key = gt * dt * cache_scale();
     if (fabs(h[4]) == key) return fabs(h[3]);
     const double g = tangential_damping(gt, meff(), dt, mode);
     h[3] = g;

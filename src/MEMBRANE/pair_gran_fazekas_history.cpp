@@ -252,6 +252,7 @@ void PairGranFazekasHistory::init_style()
                "Pair style gran/fazekas/history requires ghost atoms to store velocity: "
                "use 'comm_modify vel yes'");
   if (lmp->citeme) lmp->citeme->add(cite_membrane);
+  MembraneContact::new_cache_epoch();    // masses may have changed since the last run
   PairGranHookeHistory::init_style();
 }
 

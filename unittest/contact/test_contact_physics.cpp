@@ -6,7 +6,9 @@
 #include "membrane_testing.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "force.h"
+#include "modify.h"
 #include "pair.h"
 
 #include <gtest/gtest.h>
@@ -400,6 +402,39 @@ TEST(ContactPhysics, StableDashpotAtTheMembraneDoesNotReverse)
       EXPECT_GT(flate, 0.99 * fcap);
     }
   }
+}
+
+TEST(ContactPhysics, StableDashpotTakesMassesSetBetweenRuns)
+{
+  // the stable dashpot is kept per contact; a mass set between runs must
+  // reach it at the next run.  Two grains touching along z, 1 sliding along x
+  // at 0.1 mm/s, no integrator (the state stays); after 'set mass' on 2
+  // (m_eff from m/2 to 10/11 m: gt dt/m_t from 2.45 to 1.35, gt_eff from
+  // 0.37 to 0.55 gt), compute()'s tangential force in the next run must be
+  // single()'s, which computes the dashpot afresh; a kept stale coefficient
+  // is 30 % off.
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(law_pair("1e6 0 1e4 1 0.5", "pair")));
+  const double delta0 = 2e-6, v = 1e-4;
+  l.cmd("create_atoms 1 single 0 0 " + num(R - delta0) + " units box");
+  l.cmd("create_atoms 1 single 0 0 " + num(-R) + " units box");
+  l.cmd("set type 1 diameter " + num(D) + "\nset type 1 density " + num(RHO));
+  l.cmd("compute pl all pair/local p4\ncompute fs all reduce sum c_pl inputs local");
+  l.cmd("thermo_style custom step c_fs\ntimestep 1e-6");
+  l.cmd("set atom 1 vx " + num(v) + "\nrun 3 post no");
+  auto *fs = l.lmp->modify->get_compute_by_id("fs");
+  ASSERT_NE(fs, nullptr);
+  const double before = std::abs(fof(l, 1)[0]);
+  EXPECT_NEAR(before, fs->compute_scalar(), 1e-12 * before);
+  const double mt0 = 2.0 / 7.0 * 0.5 * MASS, xi = 3 * v * 1e-6;
+  EXPECT_NEAR(before, KT * xi - mt0 * std::expm1(-1e-6 / mt0) / 1e-6 * v, 1e-9 * before);
+
+  l.cmd("set atom 2 mass " + num(10.0 * MASS) + "\nrun 0 post no");
+  const double after = std::abs(fof(l, 1)[0]);
+  const double mt1 = 2.0 / 7.0 * (10.0 / 11.0) * MASS;
+  EXPECT_NEAR(after, KT * xi - mt1 * std::expm1(-1e-6 / mt1) / 1e-6 * v, 1e-9 * after);
+  EXPECT_NEAR(after, fs->compute_scalar(), 1e-12 * after);
+  EXPECT_GT(after, 1.2 * before);
 }
 
 TEST(ContactPhysics, SingleForComputePairLocal)
