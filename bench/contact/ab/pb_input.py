@@ -19,21 +19,21 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path[:0] = [os.path.join(ROOT, "bench"), os.path.join(ROOT, "bench", "contact")]
+from bench_contact import STYLES, coefficients, hybrid_lines, scene_lines  # noqa: E402
+
 warm, n = int(sys.argv[1]), int(sys.argv[2])
 ref = int(os.environ.get("PB_REF", "0"))    # the index of the style the ratios are to
 tags = [t for t in sys.argv[3].split(",") if t]
 pdir = sys.argv[4] if len(sys.argv) > 4 else os.path.join(ROOT, "bench", "build", "ab")
 data = sys.argv[5] if len(sys.argv) > 5 else os.path.join(ROOT, "bench", "build", "data.box.27000")
-FAZ = "1e6 1.0 1e4 1.0 0.5"
-HZ = "6.67e7 NULL 4.7e7 NULL 0.5 1"
+FAZ = coefficients("fazekas")
+HZ = STYLES["hertz_history"][0].split(None, 1)[1]
 HZK = "6.67e7 4.39e8 4.7e7 NULL 0.5 1"    # a tag hz* other than hz: a copy of gran/hertz/history
-S = {"hz": ("gran/hertz/history " + HZ, ""), "faz": ("gran/fazekas/history", FAZ)}
+S = {"hz": (STYLES["hertz_history"][0], ""), "faz": (STYLES["fazekas"][0], FAZ)}
 L = ["plugin load %s" % os.path.join(pdir, "pair_bench.so")]
 L += ["plugin load %s" % os.path.join(pdir, "ab_%s.so" % t) for t in tags if t not in S]
-L += ["units si", "atom_style sphere", "atom_modify map array", "comm_modify vel yes",
-      "newton %s" % os.environ.get("PB_NEWTON", "on"), "boundary p p p", "read_data %s" % data, "timestep 1e-6",
-      "neighbor 0.1e-3 bin", "neigh_modify delay 0 every 1 check yes",
-      "fix nve all nve/sphere", "thermo %d" % max(warm, 1), "thermo_style custom step ke press"]
+L += scene_lines(data, max(warm, 1), os.environ.get("PB_NEWTON", "on"))
 
 
 def style(t):
@@ -44,12 +44,7 @@ def style(t):
     return ("gran/%s/history %s" % (t, HZ), "") if t.startswith("hz") else ("gran/%s/history" % t, FAZ)
 
 
-styles = [style(t) for t in tags]
-# hybrid/scaled: the first style moves the grains, the others (factor 0)
-# follow the same trajectory with histories of their own laws
-L += ["pair_style hybrid/scaled " + " ".join("%s %s" % ("1.0" if k == 0 else "0.0", s[0])
-                                             for k, s in enumerate(styles))]
-L += ["pair_coeff * * %s %s" % (s[0].split()[0], s[1]) for s in styles]
+L += hybrid_lines([style(t) for t in tags])
 L += ["run %d" % warm, "run 0 post no"]
 nst = int(os.environ.get("PB_STATES", "0"))    # > 0: rounds cycle through that many states, a step apart
 L += ["run 1 pre no post no", "pair_bench save"] * nst
