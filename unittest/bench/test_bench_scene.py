@@ -20,6 +20,7 @@ import os
 import sys
 import tempfile
 import unittest
+from unittest import mock
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BENCH = os.path.join(HERE, "..", "..", "bench")
@@ -40,21 +41,33 @@ def fake_prep(root, scale):
     return d
 
 
-class SceneVars(unittest.TestCase):
+class Recorded(unittest.TestCase):
+    """a temporary folder with an empty prepared sample in it (out-paper) and
+    the calls of a recorder that replace() puts in place of LAMMPS; both are
+    undone after each test"""
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
+        self.addCleanup(self.tmp.cleanup)
+        self.prep = os.path.join(self.tmp.name, "out-paper")
+        os.makedirs(self.prep)
         self.calls = []
-        self.real = ts.lammps
+
+    def replace(self, module, record, build=True):
+        """module.lammps becomes record (and module.BUILD the folder) for this test"""
+        self.enterContext(mock.patch.object(module, "lammps", record))
+        if build:
+            self.enterContext(mock.patch.object(module, "BUILD", self.tmp.name))
+
+
+class SceneVars(Recorded):
+    def setUp(self):
+        super().setUp()
 
         def record(inp, log, variables=None, **kw):
             self.calls.append(dict(variables))
             return "lmp", 1.0
 
-        ts.lammps = record
-
-    def tearDown(self):
-        ts.lammps = self.real
-        self.tmp.cleanup()
+        self.replace(ts, record, build=False)
 
     def test_small_sample_gets_its_scale(self):
         prep = fake_prep(self.tmp.name, "small")
@@ -115,17 +128,12 @@ Modify  | 0.5        | 0.5        | 0.5        |   0.0 | 20.00
 """
 
 
-class Scaling(unittest.TestCase):
+class Scaling(Recorded):
     def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.prep = os.path.join(self.tmp.name, "out-paper")
-        os.makedirs(self.prep)
+        super().setUp()
         with open(os.path.join(self.prep, "prep.vars"), "w") as f:
             f.write("variable H0 equal 0.0475\nvariable prepsteps equal 388000\n")
         open(os.path.join(self.prep, "prep.restart"), "w").close()
-        self.calls = []
-        self.real = (bench_scaling.lammps, bench_scaling.BUILD)
-        bench_scaling.BUILD = self.tmp.name
 
         def record(inp, log, variables=None, cwd=None, np=1, nthreads=1, extra=None):
             out = variables["out"]
@@ -143,11 +151,7 @@ class Scaling(unittest.TestCase):
                 f.write(LOG.format(loop=loop, np=np, steps=nseg, cpu=100.0))
             return "lmp", 1.0
 
-        bench_scaling.lammps = record
-
-    def tearDown(self):
-        bench_scaling.lammps, bench_scaling.BUILD = self.real
-        self.tmp.cleanup()
+        self.replace(bench_scaling, record)
 
     def test_scene_segments_and_projection(self):
         cfg = dict(sc_dt=2e-6, sc_steps=1000, sc_reps=2)
@@ -182,17 +186,12 @@ class Scaling(unittest.TestCase):
         self.assertAlmostEqual(pr["t_step_2cores_s"], 20.0 / 500 / (2 * 0.9))
 
 
-class MembranePaper(unittest.TestCase):
+class MembranePaper(Recorded):
     """the membrane's paper-scale case: in.membrane_relaxed from the prepared
     sample in examples/triaxial, variants A and B interleaved, the last run
     of each log timed, B on top of A per repetition"""
     def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.prep = os.path.join(self.tmp.name, "out-paper")
-        os.makedirs(self.prep)
-        self.calls = []
-        self.real = (run_all.lammps, run_all.BUILD)
-        run_all.BUILD = self.tmp.name
+        super().setUp()
         loops = {"A": [10.0, 12.0, 11.0], "B": [15.0, 15.0, 16.5]}
 
         def record(inp, log, variables=None, cwd=None, **kw):
@@ -206,11 +205,7 @@ class MembranePaper(unittest.TestCase):
                     f.write("Bond    | 0.25       | 0.25       | 0.25       |   0.0 |  2.00\n")
             return "lmp", 1.0
 
-        run_all.lammps = record
-
-    def tearDown(self):
-        run_all.lammps, run_all.BUILD = self.real
-        self.tmp.cleanup()
+        self.replace(run_all, record)
 
     def test_interleaved_and_on_top(self):
         r = run_all.bench_membrane_paper(dict(mem_reps=3, memp_warm=100, memp_steps=1000), self.prep)
