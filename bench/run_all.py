@@ -316,6 +316,9 @@ def main():
     ap.add_argument("--fresh", action="store_true", help="rerun the triaxial compressions stored in bench/build")
     ap.add_argument("--jobs", type=int, default=1,
                     help="accuracy: run this many compressions at a time (each on one core)")
+    ap.add_argument("--tshare", type=float, default=1,
+                    help="accuracy: the stable dashpot's runs with tshare N (pair_style gran/fazekas/history); "
+                    "results in accuracy*_tshare<N>.json")
     ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
                     help="scaling, membrane: a prepared paper-scale sample (prep.restart, prep.vars) for "
                     "the real scene (in.run) and the relaxed membrane; used when it is there")
@@ -385,12 +388,16 @@ def main():
     if "accuracy" in todo:
         import bench_accuracy
         print("accuracy benchmark (run time against error) ...", flush=True)
+        c6["acc_tshare"] = a.tshare
+        asfx = cfg["sfx"] + ("_tshare%g" % a.tshare if a.tshare != 1 else "")
         r = bench_accuracy.run(c6, jobs=a.jobs)
         r.update(meta)
-        write_json("accuracy%s.json" % cfg["sfx"], r)
-        bench_accuracy.plot(r, os.path.join(RESULTS, "accuracy%s.png" % cfg["sfx"]))
+        if a.tshare != 1:
+            r["run_all_command"] += " --tshare %g" % a.tshare
+        write_json("accuracy%s.json" % asfx, r)
+        bench_accuracy.plot(r, os.path.join(RESULTS, "accuracy%s.png" % asfx))
         bench_accuracy.plot_curves(r, os.path.join(ROOT, r["prepared_sample"]),
-                                   os.path.join(RESULTS, "accuracy_curves%s.png" % cfg["sfx"]))
+                                   os.path.join(RESULTS, "accuracy_curves%s.png" % asfx))
         summary_accuracy(r, summary)
     if "stability" in todo:
         import bench_stability

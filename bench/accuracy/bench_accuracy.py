@@ -77,11 +77,20 @@ def run(cfg, log=print, jobs=1):
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     smax = cfg["acc_strain"]
 
+    # acc_tshare N != 1: every run with the stable dashpot (reference,
+    # ensemble, sweep, skins) with the inertia shared by N contacts
+    # (pair_style ... tshare N), stored under ts<N>.<tag>; the literal
+    # dashpot's runs are the same for every N
+    tshare = cfg.get("acc_tshare", 1)
+
     def one(tag, v):
         v = dict(v)
         v.setdefault("skin", 0.2e-3)
         v.setdefault("tdamp", "stable")
         v.setdefault("seed", 0)
+        if tshare != 1 and v["tdamp"] == "stable":
+            v["tshare"] = tshare
+            tag = "ts%g.%s" % (tshare, tag)
         v["nprint"] = nprint(v["dt"])
         r = ts.compress(prep, "acc." + tag, strain_max=smax, run=cfg.get("acc_run", "c"), **v)
         st = r["run"]
@@ -169,6 +178,7 @@ def run(cfg, log=print, jobs=1):
     spread, spread_pre = max(loo), max(loo_pre)
     floor = [pre_err(E[k]) for k in range(1, n)]   # perturbed members vs the unperturbed reference
     res = {"prepared_sample": os.path.relpath(prep, ts.ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
+           "tshare_stable": tshare,
            "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_velocity_m_s": 1e-9,
            "window_s": WINDOW, "eps_peak": eps_peak, "ratio_peak_ensemble_mean": float(smooth[ip]),
            "strain_grid": [float(grid[0]), float(grid[-1]), 0.00025],

@@ -72,7 +72,7 @@ double GranSubModDampingFazekas::calculate_forces()
 /* ---------------------------------------------------------------------- */
 
 GranSubModTangentialFazekas::GranSubModTangentialFazekas(GranularModel *gm, LAMMPS *lmp) :
-    GranSubModTangential(gm, lmp), damping_mode(MembraneContact::STABLE)
+    GranSubModTangential(gm, lmp), damping_mode(MembraneContact::STABLE), share(1.0)
 {
   num_coeffs = 3;
   size_history = MembraneContact::NHISTORY;
@@ -99,9 +99,10 @@ void GranSubModTangentialFazekas::coeffs_to_local()
 void GranSubModTangentialFazekas::calculate_forces()
 {
   double *h = &gm->history[history_index];
-  const double gteff = MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, [&]() {
+  auto meff = [&]() {
     return gm->meff;
-  });
+  };
+  const double gteff = MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, meff, share);
   MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr,
                                     gm->dt, gm->history_update, h, gm->fs);
 }
@@ -113,4 +114,21 @@ GranSubModTangentialFazekasLiteral::GranSubModTangentialFazekasLiteral(GranularM
     GranSubModTangentialFazekas(gm, lmp)
 {
   damping_mode = MembraneContact::LITERAL;
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModTangentialFazekasShared::GranSubModTangentialFazekasShared(GranularModel *gm,
+                                                                     LAMMPS *lmp) :
+    GranSubModTangentialFazekas(gm, lmp)
+{
+  num_coeffs = 4;
+}
+
+void GranSubModTangentialFazekasShared::coeffs_to_local()
+{
+  GranSubModTangentialFazekas::coeffs_to_local();
+  share = coeffs[3];
+  if (!(share >= 1.0))
+    error->all(FLERR, "Granular tangential model {}: N must be >= 1 (got {})", name, share);
 }

@@ -12,6 +12,7 @@ GranSubModStyle(fazekas,GranSubModNormalFazekas,NORMAL);
 GranSubModStyle(fazekas,GranSubModDampingFazekas,DAMPING);
 GranSubModStyle(fazekas,GranSubModTangentialFazekas,TANGENTIAL);
 GranSubModStyle(fazekas/literal,GranSubModTangentialFazekasLiteral,TANGENTIAL);
+GranSubModStyle(fazekas/shared,GranSubModTangentialFazekasShared,TANGENTIAL);
 // clang-format on
 #else
 
@@ -58,12 +59,21 @@ namespace Granular_NS {
 
    protected:
     int damping_mode;
+    double share;    // inertia shared by N contacts (stable dashpot), 1 here
   };
 
   // the same with the paper's explicit dashpot (may be unstable, see doc)
   class GranSubModTangentialFazekasLiteral : public GranSubModTangentialFazekas {
    public:
     GranSubModTangentialFazekasLiteral(class GranularModel *, class LAMMPS *);
+  };
+
+  // the stable dashpot with the inertia shared by N contacts (pair style
+  // gran/fazekas/history tshare N); coefficients kt gt mu N
+  class GranSubModTangentialFazekasShared : public GranSubModTangentialFazekas {
+   public:
+    GranSubModTangentialFazekasShared(class GranularModel *, class LAMMPS *);
+    void coeffs_to_local() override;
   };
 
 }    // namespace Granular_NS

@@ -22,11 +22,13 @@
                       plane by a rotation that preserves |xi|,
                 |xi| <= mu*F_n/kt  (xi shortened),  |F_t| <= mu*F_n.
    gt_eff:      LITERAL: gt (the paper's explicit scheme)
-                STABLE:  m_t*(1 - exp(-gt*dt/m_t))/dt, m_t = 2/7 m_eff:
+                STABLE:  m_t*(1 - exp(-gt*dt/m_t))/dt, m_t = 2/7 m_eff/N:
                 the dashpot integrated exactly over one step for the
                 contact's effective tangential mass of two rotating solid
-                spheres; it never reverses the relative tangential
-                velocity within a step, whatever gt*dt/m_eff is.
+                spheres (N = 1); it never reverses the relative tangential
+                velocity of the two bodies within a step, whatever
+                gt*dt/m_eff is.  N > 1: a body's inertia shared among N
+                contacts (a grain in a packing, tangential_damping()).
 
    Contributing author: MEMBRANE developers
 ------------------------------------------------------------------------- */
@@ -65,12 +67,21 @@ namespace MembraneContact {
   }
 
   /* effective tangential dashpot coefficient for a step dt and the
-     pair's translational effective mass meff */
+     pair's translational effective mass meff.  share >= 1: the number of
+     contacts a body shares its inertia with (STABLE only).  share = 1 is
+     the exact integration for the two bodies alone; past dt ~ m_t/gt it
+     gives gt_eff -> m_t/dt, each dashpot taking out its pair's whole
+     relative velocity in one step; the z contacts of a grain in a packing
+     act at once (explicitly), so together they take out up to ~z times
+     that: the relative velocities overshoot and oscillate from step to
+     step, held only by the Coulomb cap.  With share N the saturation is
+     m_t/(N dt).  Every share gives gt as dt -> 0. */
 
-  static inline double tangential_damping(double gt, double meff, double dt, int mode)
+  static inline double tangential_damping(double gt, double meff, double dt, int mode,
+                                          double share = 1.0)
   {
     if (mode == LITERAL || gt == 0.0 || !(meff > 0.0)) return gt;
-    const double mt = (2.0 / 7.0) * meff;
+    const double mt = (2.0 / 7.0) * meff / share;
     const double a = gt * dt / mt;
     if (a < 1.0e-8) return gt;
     return -mt * expm1(-a) / dt;
@@ -101,12 +112,13 @@ namespace MembraneContact {
      from the cache or computed with meff() and cached */
 
   template <class MeffFn>
-  static inline double contact_damping(double gt, double dt, int mode, double *h, MeffFn meff)
+  static inline double contact_damping(double gt, double dt, int mode, double *h, MeffFn meff,
+                                       double share = 1.0)
   {
     if (mode == LITERAL || gt == 0.0) return gt;
-    const double key = gt * dt * cache_scale();
+    const double key = gt * dt * share * cache_scale();
     if (fabs(h[4]) == key) return fabs(h[3]);
-    const double g = tangential_damping(gt, meff(), dt, mode);
+    const double g = tangential_damping(gt, meff(), dt, mode, share);
     h[3] = g;
     h[4] = key;
     return g;

@@ -48,8 +48,8 @@ static const char cite_membrane[] =
 /* ---------------------------------------------------------------------- */
 
 PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), dissipation_flag(0),
-    dissipated(0.0), dissipated_total(0.0)
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), tshare(1.0),
+    dissipation_flag(0), dissipated(0.0), dissipated_total(0.0)
 {
   size_history = MembraneContact::NHISTORY;
   single_extra = 6;
@@ -150,15 +150,28 @@ void PairGranFazekasHistory::sum_dissipated()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/fazekas/history [tdamp stable|literal] [dissipation yes|no]
+   pair_style gran/fazekas/history [tdamp stable|literal] [tshare N] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::settings(int narg, char **arg)
 {
   tdamp = MembraneContact::STABLE;
+  tshare = 1.0;
   dissipation_flag = 0;
+  int share_given = 0;
   int iarg = 0;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "tshare") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history tshare", error);
+      tshare = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(tshare >= 1.0))
+        error->all(FLERR, "Pair style gran/fazekas/history: tshare must be >= 1, not {}",
+                   arg[iarg + 1]);
+      share_given = 1;
+      iarg += 2;
+      continue;
+    }
     if (strcmp(arg[iarg], "dissipation") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style gran/fazekas/history dissipation", error);
@@ -181,6 +194,8 @@ void PairGranFazekasHistory::settings(int narg, char **arg)
     } else
       error->all(FLERR, "Pair style gran/fazekas/history: unknown keyword {}", arg[iarg]);
   }
+  if (share_given && tdamp == MembraneContact::LITERAL)
+    error->all(FLERR, "Pair style gran/fazekas/history: tshare needs tdamp stable");
 }
 
 /* ----------------------------------------------------------------------
@@ -278,20 +293,24 @@ double PairGranFazekasHistory::init_one(int i, int j)
 // by builds that used the instance number (0 in a fresh process).
 static constexpr int RESTART_V2 = 16;
 static constexpr int RESTART_V3 = 32;
+// the fourth format (tdamp + RESTART_V4) adds tshare at the end; the
+// earlier ones were written with tshare 1
+static constexpr int RESTART_V4 = 64;
 
 void PairGranFazekasHistory::write_restart_settings(FILE *fp)
 {
-  const int code = tdamp + RESTART_V3;
+  const int code = tdamp + RESTART_V4;
   fwrite(&code, sizeof(int), 1, fp);
   fwrite(&dissipation_flag, sizeof(int), 1, fp);
   fwrite(&dissipated_total, sizeof(double), 1, fp);
   fwrite(&instance_me, sizeof(int), 1, fp);
+  fwrite(&tshare, sizeof(double), 1, fp);
 }
 
 void PairGranFazekasHistory::read_restart_settings(FILE *fp)
 {
   int code = 0, history_id = 0;
-  double total = 0.0;
+  double total = 0.0, share = 1.0;
   dissipation_flag = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
@@ -300,11 +319,17 @@ void PairGranFazekasHistory::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &total, sizeof(double), 1, fp, nullptr, error);
     }
     if (code >= RESTART_V3) utils::sfread(FLERR, &history_id, sizeof(int), 1, fp, nullptr, error);
+    if (code >= RESTART_V4) utils::sfread(FLERR, &share, sizeof(double), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&share, 1, MPI_DOUBLE, 0, world);
+  tshare = share;
   MPI_Bcast(&code, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&history_id, 1, MPI_INT, 0, world);
-  tdamp = code >= RESTART_V3 ? code - RESTART_V3 : code >= RESTART_V2 ? code - RESTART_V2 : code;
+  tdamp = code >= RESTART_V4 ? code - RESTART_V4
+      : code >= RESTART_V3   ? code - RESTART_V3
+      : code >= RESTART_V2   ? code - RESTART_V2
+                             : code;
   use_history_id(history_id);
   MPI_Bcast(&total, 1, MPI_DOUBLE, 0, world);
   dissipated_total = total;
@@ -386,7 +411,8 @@ double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   double fij[3], tori[3], torj[3], fn, fs[3];
   const MembraneContact::Coeffs &c = params[itype][jtype];
-  const double gteff = MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp);
+  const double gteff =
+      MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp, tshare);
   MembraneContact::pair_contact(c, gteff, dt, 0, del, rsq, radius[i], radius[j], atom->v[i],
                                 atom->v[j], atom->omega[i], atom->omega[j], xi, fij, tori, torj, fn,
                                 fs);

@@ -46,6 +46,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
  protected:
   MembraneContact::Coeffs **params;    // per type pair
   int tdamp;                           // MembraneContact::STABLE or LITERAL
+  double tshare;                       // inertia shared by N contacts (STABLE)
   int dissipation_flag;                // 1: tally the dissipated energy
   double dissipated;                   // energy dissipated by this rank's contacts
   double dissipated_total;             // the sum over all ranks (pvector[0] on rank 0)
@@ -100,6 +101,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
     // would otherwise force a reload of each of them for every contact
     const double dtl = dt;
     const int mode = tdamp;
+    const double share = tshare;
     constexpr int NH = MembraneContact::NHISTORY;
     double del[3], fij[3], tori[3], torj[3], fn;
     double dissip = 0.0;
@@ -150,9 +152,11 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         touch[jj] = 1;
 
         const MembraneContact::Coeffs &c = ci[type[j]];
-        const double gteff = MembraneContact::contact_damping(c.gt, dtl, mode, history, [&]() {
+        auto meff = [&]() {
           return pair_meff(i, j);
-        });
+        };
+        const double gteff =
+            MembraneContact::contact_damping(c.gt, dtl, mode, history, meff, share);
         MembraneContact::pair_contact(c, gteff, dtl, update_history, del, rsq, radi, radj, v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr, ENERGY ? &en : nullptr);

@@ -55,6 +55,12 @@ TEST(ContactErrors, PairStyleSettings)
                "gran/fazekas/history: unknown keyword foo");
   expect_error(BASE, "pair_style gran/fazekas/history tdamp",
                "Illegal pair_style gran/fazekas/history tdamp");
+  expect_error(BASE, "pair_style gran/fazekas/history tshare 0.5",
+               "gran/fazekas/history: tshare must be >= 1, not 0.5");
+  expect_error(BASE, "pair_style gran/fazekas/history tshare",
+               "Illegal pair_style gran/fazekas/history tshare");
+  expect_error(BASE, "pair_style gran/fazekas/history tshare 3 tdamp literal",
+               "gran/fazekas/history: tshare needs tdamp stable");
 }
 
 TEST(ContactErrors, Initialisation)
@@ -86,6 +92,9 @@ TEST(ContactErrors, SubModels)
   expect_error(p,
                "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas/literal 1e4 -1 0.5",
                "tangential model fazekas/literal");
+  expect_error(p,
+               "pair_coeff * * fazekas 1e6 1 damping fazekas tangential fazekas/shared 1e4 1 0.5 0",
+               "tangential model fazekas/shared: N must be >= 1");
   expect_error(p, "pair_coeff * * hertz 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5",
                "damping model fazekas requires normal model fazekas, not hertz");
 }

@@ -6,13 +6,16 @@
 // history across 'clear' + read_restart and a redefined pair style.
 #include "membrane_testing.h"
 
+#include "compute.h"
 #include "force.h"
 #include "membrane_contact.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "pair.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,12 +33,18 @@ std::string pair_lines(const std::string &style)
   return "pair_style " + style + "\npair_coeff * * 1e6 1 1e4 1 0.5";
 }
 
-// granular walls with the fazekas sub-models (per-atom history)
+// granular walls with the fazekas sub-models (per-atom history) on the six
+// faces of the block, 10 um into its outer grains: the block stays in
+// contact with itself and the walls for the whole run (walls at the box's
+// faces, as until 2026-12-17, let it fly apart within 100 steps: the pair's
+// history was gone before the restart's step)
 const std::string WALLS =
     "fix walls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-    "1e4 1 0.5 zplane 0 0.0066\n"
+    "1e4 1 0.5 zplane 0.00045 0.00578\n"
     "fix xwalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
-    "1e4 1 0.5 xplane 0 0.0066\n";
+    "1e4 1 0.5 xplane 0.00045 0.00578\n"
+    "fix ywalls all wall/gran granular fazekas 1e6 1 damping fazekas tangential fazekas "
+    "1e4 1 0.5 yplane 0.00045 0.00578\n";
 
 // a dense block of 6x6x6 overlapping grains that expands against granular walls
 void setup(Lmp &l, const std::string &style, const std::string &newton, const std::string &procs)
@@ -64,18 +73,32 @@ const std::string AFTER_READ_RESTART =
     "comm_modify vel yes\nneighbor 1e-4 bin\nneigh_modify delay 0 every 1 check yes\n" + WALLS +
     "fix nve all nve/sphere\ntimestep 1e-6";
 
+// grain-grain contacts now (each counted by both grains)
+double contacts(Lmp &l)
+{
+  if (!l.lmp->modify->get_compute_by_id("ncontact"))
+    l.cmd("compute contacts all contact/atom\ncompute ncontact all reduce sum c_contacts");
+  l.cmd("run 0 post no");
+  return l.lmp->modify->get_compute_by_id("ncontact")->compute_scalar();
+}
+
 std::vector<std::vector<double>> state(Lmp &l)
 {
   return {l.gather("x", 3), l.gather("v", 3), l.gather("omega", 3)};
 }
 
-// relative difference of all state vectors, scaled by each one's magnitude of change
+// the scale of each state vector's round-off: its largest value in the run;
+// the grains start at 30 rad/s and up to 0.03 m/s, and the contacts damp
+// them to 1e-3 of that and less (x: the block's size)
+const double SCALE[3] = {0.0066, 0.03, 30.0};
+
+// largest difference of the state vectors relative to SCALE
 double state_diff(const std::vector<std::vector<double>> &a,
                   const std::vector<std::vector<double>> &b)
 {
   double worst = 0.0;
   for (size_t q = 0; q < a.size(); q++) {
-    const double scale = membrane_testing::max_abs(a[q]);
+    const double scale = std::max(SCALE[q], membrane_testing::max_abs(a[q]));
     const double d = membrane_testing::max_abs_diff(a[q], b[q]) / scale;
     if (getenv("MEMBRANE_TEST_VERBOSE"))
       fprintf(stderr, "q %zu size %zu %zu diff %g a0 %g b0 %g\n", q, a[q].size(), b[q].size(), d,
@@ -141,8 +164,12 @@ TEST_P(Invariance, RestartEqualsContinuousRun)
     l.cmd("restart " + std::to_string(NSTEP / 2) + " " + file);
     l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
     l.cmd("restart 0");
+    // the restart carries contacts: 540 grain-grain pairs touch at the start
+    const double at_restart = contacts(l);
     l.cmd("run " + std::to_string(NSTEP / 2) + " post no");
     cont = state(l);
+    EXPECT_GT(at_restart, 2 * 400) << style;
+    EXPECT_GT(contacts(l), 2 * 400) << style;
   }
   Lmp l(MPI_COMM_WORLD);
   if (style.find("/omp") != std::string::npos) l.cmd("package omp 2");
@@ -162,11 +189,11 @@ TEST_P(Invariance, RestartEqualsContinuousRun)
 
 INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
                          ::testing::Values("gran/fazekas/history", "gran/fazekas/history/omp",
-                                           "granular"),
+                                           "granular", "gran/fazekas/history tshare 3"),
                          [](const ::testing::TestParamInfo<std::string> &info) {
                            std::string n = info.param;
                            for (auto &c : n)
-                             if (c == '/') c = '_';
+                             if (c == '/' || c == ' ') c = '_';
                            return n;
                          });
 

@@ -89,3 +89,26 @@ TEST(ContactLaw, StableDashpotIsExactOverOneStep)
   // small gt dt/m: the stable dashpot tends to the literal one
   EXPECT_NEAR(tangential_damping(1e-6, 1.0, 1e-6, STABLE), 1e-6, 1e-15);
 }
+
+TEST(ContactLaw, StableDashpotWithSharedInertia)
+{
+  const double gt = 1.0, meff = 1.43e-6, mt = 2.0 / 7.0 * meff;
+  // share 1 is the two-body dashpot, bit for bit
+  EXPECT_EQ(tangential_damping(gt, meff, 2e-6, STABLE, 1.0),
+            tangential_damping(gt, meff, 2e-6, STABLE));
+  for (double share : {2.0, 3.0, 6.0}) {
+    for (double dt : {0.25e-6, 1e-6, 2e-6, 4e-6}) {
+      const double g = tangential_damping(gt, meff, dt, STABLE, share);
+      // exact over a step for the mass m_t/N
+      EXPECT_NEAR(1.0 - g * dt * share / mt, std::exp(-gt * dt * share / mt), 1e-14);
+      // weaker than the two-body one, never above m_t/(N dt)
+      EXPECT_LT(g, tangential_damping(gt, meff, dt, STABLE));
+      EXPECT_LE(g * dt * share / mt, 1.0);
+    }
+    // far past the pair's relaxation time: m_t/(N dt)
+    EXPECT_NEAR(tangential_damping(gt, meff, 1e-4, STABLE, share) * 1e-4 * share / mt, 1.0, 1e-12);
+    // dt -> 0: the paper's gt for every share
+    EXPECT_NEAR(tangential_damping(gt, meff, 1e-12, STABLE, share), gt, 1e-4 * gt);
+    EXPECT_EQ(tangential_damping(gt, meff, 2e-6, LITERAL, share), gt);
+  }
+}

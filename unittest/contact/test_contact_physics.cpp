@@ -437,6 +437,53 @@ TEST(ContactPhysics, StableDashpotTakesMassesSetBetweenRuns)
   EXPECT_GT(after, 1.2 * before);
 }
 
+namespace {
+// a grain spinning about z at 0.2 rad/s inside a hexagonal ring of six
+// frozen grains (overlaps 1 um, gn = 0) with the scene's gt = 1 N s/m at
+// dt = 2e-6 s; the torque on it (z) after each of nsteps steps
+std::vector<double> spin_in_ring(const std::string &pair_style, int nsteps)
+{
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene("pair_style " + pair_style + "\npair_coeff * * 1e6 0 1e4 1 0.5"));
+  const double dist = 2.0 * R - 1e-6;
+  l.cmd("create_atoms 1 single 0 0 0 units box");
+  for (int k = 0; k < 6; k++)
+    l.cmd("create_atoms 1 single " + num(dist * std::cos(k * PI / 3.0)) + " " +
+          num(dist * std::sin(k * PI / 3.0)) + " 0 units box");
+  l.cmd("set type 1 diameter " + num(D) + "\nset type 1 density " + num(RHO));
+  l.cmd("group spin id 1\ngroup ring subtract all spin\nfix freeze ring freeze");
+  l.cmd("fix nve spin nve/sphere\nset atom 1 omega 0 0 0.2\ntimestep 2e-6\nrun 0 post no");
+  std::vector<double> tq;
+  for (int k = 0; k < nsteps; k++) {
+    l.cmd("run 1 pre no post no");
+    tq.push_back(tqof(l, 1)[2]);
+  }
+  return tq;
+}
+}    // namespace
+
+TEST(ContactPhysics, SharedInertiaStopsTheDashpotsOvershooting)
+{
+  // gt dt / m_t = 4.9 for two grains of the scene at 2 us: the stable dashpot
+  // saturates at m_t/dt, each contact stopping its pair's relative motion in
+  // one step; six of them on one grain change its spin by -6 m_t/(0.4 m) =
+  // -2.1 times itself per step: the torque flips sign and grows every step
+  // until the six contacts slide, then flips at the Coulomb cap for ever
+  const int nsteps = 16;
+  auto t1 = spin_in_ring("gran/fazekas/history", nsteps);
+  const double delta = 1e-6, cap = 6.0 * (R - 0.5 * delta) * 0.5 * KN * std::pow(delta, 1.5);
+  for (int k = nsteps - 8; k < nsteps; k++) {
+    EXPECT_NEAR(std::abs(t1[k]), cap, 1e-6 * cap) << k;
+    EXPECT_LT(t1[k] * t1[k - 1], 0.0) << k;
+  }
+  // inertia shared among 3 contacts: the dashpots' motion dies out, by more
+  // than two orders of magnitude in 8 steps (what is left, 4e-3 of the
+  // first torque at most, is the tangential springs' slow creep)
+  auto t3 = spin_in_ring("gran/fazekas/history tshare 3", nsteps);
+  EXPECT_GT(std::abs(t3[0]), 1e-3 * cap);
+  for (int k = nsteps - 8; k < nsteps; k++) EXPECT_LT(std::abs(t3[k]), 1e-2 * std::abs(t3[0])) << k;
+}
+
 TEST(ContactPhysics, SingleForComputePairLocal)
 {
   // compute pair/local calls single(): the stored contact's normal force,
