@@ -317,8 +317,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=1,
                     help="accuracy: run this many compressions at a time (each on one core)")
     ap.add_argument("--tshare", type=float, default=1,
-                    help="accuracy: the stable dashpot's runs with tshare N (pair_style gran/fazekas/history); "
-                    "results in accuracy*_tshare<N>.json")
+                    help="accuracy, stability: the stable dashpot's runs with tshare N (pair_style "
+                    "gran/fazekas/history; stability: the hard scenes only); results in *_tshare<N>.json")
     ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
                     help="scaling, membrane: a prepared paper-scale sample (prep.restart, prep.vars) for "
                     "the real scene (in.run) and the relaxed membrane; used when it is there")
@@ -402,10 +402,15 @@ def main():
     if "stability" in todo:
         import bench_stability
         print("stability benchmark ...", flush=True)
+        c6["stab_tshare"] = a.tshare
+        ssfx = cfg["sfx"] + ("_tshare%g" % a.tshare if a.tshare != 1 else "")
         r = bench_stability.run(c6)
         r.update(meta)
-        write_json("stability%s.json" % cfg["sfx"], r)
-        bench_stability.plot(r, os.path.join(RESULTS, "stability%s.png" % cfg["sfx"]))
+        if a.tshare != 1:
+            r["run_all_command"] += " --tshare %g" % a.tshare
+        write_json("stability%s.json" % ssfx, r)
+        if r["contacts"]:
+            bench_stability.plot(r, os.path.join(RESULTS, "stability%s.png" % ssfx))
         for k, v in r["contacts"].items():
             est = r["estimates"][k.split("_")[0]]
             summary.append(("stability: %s largest stable dt / first unstable (s)" % k,
