@@ -53,15 +53,18 @@ std::string coeff_line(const std::string &types, const std::string &coeffs,
   std::istringstream in(coeffs);
   std::string kn, gn, kt, gt, mu;
   in >> kn >> gn >> kt >> gt >> mu;
-  std::string tang = style == "granular_literal" ? "fazekas/literal" : "fazekas";
+  std::string tang = style == "granular_literal" ? "fazekas/literal"
+      : style == "granular_shared"               ? "fazekas/shared"
+                                                 : "fazekas";
   return "pair_coeff " + types + " fazekas " + kn + " " + gn + " damping fazekas tangential " +
-      tang + " " + kt + " " + gt + " " + mu;
+      tang + " " + kt + " " + gt + " " + mu + (style == "granular_shared" ? " 3" : "");
 }
 
 std::string law_pair(const std::string &coeffs, const std::string &style)
 {
   std::string ps = style == "pair" ? "gran/fazekas/history"
       : style == "pair_literal"    ? "gran/fazekas/history tdamp literal"
+      : style == "pair_shared"     ? "gran/fazekas/history tshare 3"
                                    : "granular";
   return "pair_style " + ps + "\n" + coeff_line("* *", coeffs, style);
 }
@@ -348,7 +351,7 @@ std::vector<std::vector<double>> dense_run(const std::string &style, const std::
 
 TEST(ContactPhysics, PairStyleEqualsGranularSubModels)
 {
-  for (std::string variant : {"", "_literal"}) {
+  for (std::string variant : {"", "_literal", "_shared"}) {
     // 40 steps: the light type-2 atoms start with 6 % overlaps and leave the
     // box soon after
     auto a = dense_run("pair" + variant, "on", 40);
