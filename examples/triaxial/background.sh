@@ -10,7 +10,7 @@
 # onto a preparation already running), LMP_VARS (more -var options for
 # in.run, e.g. "-var energy yes").
 # Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
-# in.run, the files they include (in.seal, in.guard, scale.<scale>) and the
+# in.run, the files they include (in.seal, in.tshare, in.guard, scale.<scale>) and the
 # parameter file, frozen at the launch (LAMMPS rereads its input file at every
 # "jump SELF" and a resumed stage includes in.seal again, so an edit of the
 # inputs must not reach a running job) and writes numbered logs
