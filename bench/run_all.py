@@ -335,7 +335,7 @@ def main():
     meta = {"commit": commit(), "machine": machine(), "lammps": "4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), os.path.realpath(LMP)),
             "lammps_built": time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(os.path.realpath(LMP)))) if os.path.exists(LMP) else None,
             "run_all_command": "/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
-            ("" if a.only == ALL else " --only " + a.only),
+            ("" if a.only == ALL else " --only " + a.only) + (" --tshare %g" % a.tshare if a.tshare != 1 else ""),
             "date": time.strftime("%Y-%m-%d %H:%M:%S"),
             "note": "machine shared with other jobs; ratios measured within one run (interleaved)"}
     todo = a.only.split(",")
@@ -385,15 +385,14 @@ def main():
             summary.append(("membrane, paper scale relaxed: B - A, s per %d steps" % pr["steps_per_run"],
                             ", ".join("%s %+.2f" % kv for kv in pr["B_minus_A_s"].items()), ""))
     c6 = dict(QUICK6 if a.quick else FULL6)
+    tsfx = "_tshare%g" % a.tshare if a.tshare != 1 else ""   # accuracy and stability result files
     if "accuracy" in todo:
         import bench_accuracy
         print("accuracy benchmark (run time against error) ...", flush=True)
         c6["acc_tshare"] = a.tshare
-        asfx = cfg["sfx"] + ("_tshare%g" % a.tshare if a.tshare != 1 else "")
+        asfx = cfg["sfx"] + tsfx
         r = bench_accuracy.run(c6, jobs=a.jobs)
         r.update(meta)
-        if a.tshare != 1:
-            r["run_all_command"] += " --tshare %g" % a.tshare
         write_json("accuracy%s.json" % asfx, r)
         bench_accuracy.plot(r, os.path.join(RESULTS, "accuracy%s.png" % asfx))
         bench_accuracy.plot_curves(r, os.path.join(ROOT, r["prepared_sample"]),
@@ -403,11 +402,9 @@ def main():
         import bench_stability
         print("stability benchmark ...", flush=True)
         c6["stab_tshare"] = a.tshare
-        ssfx = cfg["sfx"] + ("_tshare%g" % a.tshare if a.tshare != 1 else "")
+        ssfx = cfg["sfx"] + tsfx
         r = bench_stability.run(c6)
         r.update(meta)
-        if a.tshare != 1:
-            r["run_all_command"] += " --tshare %g" % a.tshare
         write_json("stability%s.json" % ssfx, r)
         if r["contacts"]:
             bench_stability.plot(r, os.path.join(RESULTS, "stability%s.png" % ssfx))

@@ -63,6 +63,14 @@ def prepared(scale="demo", seed=20051, np=1, log=print):
 
 
 
+def with_tshare(tag, v, tshare):
+    """the tag and -var options of a compression with the stable dashpot's
+    tshare N (stored under ts<N>.<tag>); N = 1: tag and v as they are"""
+    if tshare == 1:
+        return tag, v
+    return "ts%g.%s" % (tshare, tag), dict(v, tshare=tshare)
+
+
 def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     """one run of bench/accuracy/in.compress from the prepared state in prep;
     v: its -var options (dt, tdamp, skin, seed, strain_max, nprint, ...).

@@ -88,9 +88,8 @@ def run(cfg, log=print, jobs=1):
         v.setdefault("skin", 0.2e-3)
         v.setdefault("tdamp", "stable")
         v.setdefault("seed", 0)
-        if tshare != 1 and v["tdamp"] == "stable":
-            v["tshare"] = tshare
-            tag = "ts%g.%s" % (tshare, tag)
+        if v["tdamp"] == "stable":
+            tag, v = ts.with_tshare(tag, v, tshare)
         v["nprint"] = nprint(v["dt"])
         r = ts.compress(prep, "acc." + tag, strain_max=smax, run=cfg.get("acc_run", "c"), **v)
         st = r["run"]

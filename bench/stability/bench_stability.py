@@ -136,17 +136,16 @@ def hard_scenes(cfg, dts, log=print):
     """stab_tshare N != 1: every run with tshare N (tags ts<N>.*)"""
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     tshare = cfg.get("stab_tshare", 1)
-    common = {"tshare": tshare} if tshare != 1 else {}
-    pfx = "ts%g." % tshare if tshare != 1 else ""
     scenes = [("reference", {}), ("10x sigma_c", {"sigma_c": 10 * P["sigma_c"]}),
               ("10x u0", {"u0": 10 * P["u0"]}), ("membrane 10x softer", {"ks": P["ks"] / 10}),
               ("almost frictionless (mu 0.01)", {"mu": 0.01})]
     out = []
     for name, v in scenes:
         for dt in dts:
-            tag = pfx + "hard.%s.dt%g" % (re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_"), dt)
+            tag, vv = ts.with_tshare("hard.%s.dt%g" % (re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_"), dt),
+                                     v, tshare)
             r = ts.compress(prep, tag, dt=dt, strain_max=cfg["stab_strain"], nprint=max(1, int(round(200e-6 / dt))),
-                            guard="yes", **dict(v, **common))
+                            guard="yes", **vv)
             e = {"scene": name, "dt": dt, "vars": v, "ok": r["ok"], "error": r["error"], "nan": r["nan"],
                  "final": r["final"], "cpu_s": (r["run"] or {}).get("cpu_s"),
                  "command": "cd bench && " + r["command"].replace(ts.ROOT + "/bench/", "")}
@@ -155,9 +154,9 @@ def hard_scenes(cfg, dts, log=print):
             log("  %-32s dt %-8g %s" % (name, dt, e["verdict"] if r["ok"] else "STOP: " + str(e["verdict"])))
     # past the limit: the guard must stop the run with an ERROR naming the cause
     for dt in cfg["stab_past_limit"]:
-        tag = pfx + "past.dt%g" % dt
+        tag, vv = ts.with_tshare("past.dt%g" % dt, {"guard_every": 10}, tshare)
         r = ts.compress(prep, tag, dt=dt, strain_max=cfg["stab_strain"], nprint=max(1, int(round(200e-6 / dt))),
-                        guard="yes", guard_every=10, **common)
+                        guard="yes", **vv)
         e = {"scene": "reference past its limit (guard every 10 steps)", "dt": dt, "vars": {"guard_every": 10},
              "ok": r["ok"], "error": r["error"], "nan": r["nan"], "final": r["final"],
              "guard_fired": bool(r["error"] and "guard_" in r["error"]),
