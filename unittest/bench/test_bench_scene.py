@@ -6,6 +6,8 @@ recorder):
     small-scale sample must get -var scale small (the inputs' default is
     demo; without it the sample ran with scale.demo's platens), a demo
     sample no scale option (its stored runs keep their cache key);
+  * a run with tshare N != 1 is stored under its own tag with -var tshare
+    N; N = 1 leaves tag and options (and so the stored run) as they are;
   * the accuracy benchmark's plan lists every dt of the sweep in both
     dashpot modes, the ensemble, the reference and the skins, each once;
     the full set's plan has no 1e-6 / 1e-9 m/s runs;
@@ -91,6 +93,22 @@ class SceneVars(Recorded):
         ts.compress(prep, "t", dt=2e-6)
         self.assertEqual([c["dt"] for c in self.calls], [1e-6, 2e-6])
         self.assertEqual(self.calls[0]["scale"], "paper")
+
+    def test_tshare_runs_apart_and_one_as_before(self):
+        prep = fake_prep(self.tmp.name, "paper")
+        v = {"dt": 2e-6}
+        self.assertEqual(ts.with_tshare("t", v, 1), ("t", {"dt": 2e-6}))
+        tag, v3 = ts.with_tshare("t", v, 3)
+        self.assertEqual((tag, v3), ("ts3.t", {"dt": 2e-6, "tshare": 3}))
+        self.assertEqual(v, {"dt": 2e-6})
+        ts.compress(prep, "t", **v)
+        ts.compress(prep, tag, **v3)
+        tag1, v1 = ts.with_tshare("t", v, 1)
+        ts.compress(prep, tag1, **v1)   # N = 1: the run stored first
+        self.assertEqual(len(self.calls), 2)
+        self.assertNotIn("tshare", self.calls[0])
+        self.assertEqual(self.calls[1]["tshare"], 3)
+        self.assertEqual(self.calls[1]["label"], "ts3.t")
 
 
 class Plan(unittest.TestCase):
