@@ -31,9 +31,14 @@
      V = sum_facets (c_x N_x + c_y N_y) / 4,  c = facet centroid,
    is exactly the volume enclosed by the membrane and any two planes
    z = const through its end rings (F is tangential to such planes, so
-   the caps contribute nothing).  With "caps zlo zhi" every facet is
-   first clipped to zlo <= z <= zhi, so V is the volume inside the
-   membrane between the two platen planes.
+   the caps contribute nothing).  With caps (two horizontal planes, or the
+   planes of two fix platen, tilted or not) every facet is first clipped
+   to the sample's side of both planes, and the boundary of what is left
+   is closed by flat caps in the planes: the flux through the cap is the
+   sum, over the boundary's edges, of the flux through the triangle from
+   the edge to a point of its plane.  Every facet adds that triangle for
+   each of its clipped edges; an edge inside the membrane is added twice
+   with opposite orientations and cancels, so only the boundary remains.
 ------------------------------------------------------------------------- */
 
 #include "membrane_compile.h"    // first: applies to all code below
@@ -44,6 +49,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_platen.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
@@ -86,7 +92,8 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix membrane/pressure", error);
 
-  capstr[0] = capstr[1] = nullptr;
+  capstr[0] = capstr[1] = capid[0] = capid[1] = nullptr;
+  capfix[0] = capfix[1] = nullptr;
   capvalue[0] = capvalue[1] = 0.0;
   pvar = capvar[0] = capvar[1] = -1;
   capflag = 0;
@@ -99,10 +106,24 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "caps") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix membrane/pressure caps", error);
-      parse_value(lmp, arg[iarg + 1], capvalue[0], capstr[0]);
-      parse_value(lmp, arg[iarg + 2], capvalue[1], capstr[1]);
-      capflag = 1;
-      iarg += 3;
+      if (strcmp(arg[iarg + 1], "platen") == 0) {
+        if (iarg + 4 > narg)
+          utils::missing_cmd_args(FLERR, "fix membrane/pressure caps platen", error);
+        delete[] capid[0];
+        delete[] capid[1];
+        capid[0] = utils::strdup(arg[iarg + 2]);
+        capid[1] = utils::strdup(arg[iarg + 3]);
+        if (strcmp(capid[0], capid[1]) == 0)
+          error->all(FLERR, "Fix membrane/pressure caps platen: two different platens needed, not {} twice",
+                     capid[0]);
+        capflag = CAPS_PLATEN;
+        iarg += 4;
+      } else {
+        parse_value(lmp, arg[iarg + 1], capvalue[0], capstr[0]);
+        parse_value(lmp, arg[iarg + 2], capvalue[1], capstr[1]);
+        capflag = CAPS_Z;
+        iarg += 3;
+      }
     } else if (strcmp(arg[iarg], "work") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix membrane/pressure work", error);
       workflag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -110,7 +131,7 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
     } else
       error->all(FLERR, "Unknown fix membrane/pressure keyword: {}", arg[iarg]);
   }
-  if (capflag && !capstr[0] && !capstr[1] && capvalue[0] >= capvalue[1])
+  if (capflag == CAPS_Z && !capstr[0] && !capstr[1] && capvalue[0] >= capvalue[1])
     error->all(FLERR, "Fix membrane/pressure caps: zlo {} must be below zhi {}", capvalue[0],
                capvalue[1]);
 
@@ -162,6 +183,8 @@ FixMembranePressure::~FixMembranePressure()
   delete[] pstr;
   delete[] capstr[0];
   delete[] capstr[1];
+  delete[] capid[0];
+  delete[] capid[1];
 
   memory->destroy(facetlist);
   memory->destroy(num_facet);
@@ -219,6 +242,20 @@ void FixMembranePressure::init()
   check_var(pstr, pvar, "pressure");
   check_var(capstr[0], capvar[0], "caps zlo");
   check_var(capstr[1], capvar[1], "caps zhi");
+
+  if (capflag == CAPS_PLATEN) {
+    for (int k = 0; k < 2; k++) {
+      auto *ifix = modify->get_fix_by_id(capid[k]);
+      if (!ifix)
+        error->all(FLERR, "Fix membrane/pressure caps platen: fix {} does not exist", capid[k]);
+      capfix[k] = dynamic_cast<FixPlaten *>(ifix);
+      if (!capfix[k] || !capfix[k]->is_plane())
+        error->all(FLERR,
+                   "Fix membrane/pressure caps platen: fix {} is not a fix platen lo or hi (style "
+                   "{})",
+                   capid[k], ifix->style);
+    }
+  }
 
   if (utils::strmatch(update->integrate_style, "^respa")) {
     ilevel_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels - 1;
@@ -367,17 +404,45 @@ void FixMembranePressure::evaluate_variables()
       if (capstr[k]) capvalue[k] = input->variable->compute_equal(capvar[k]);
     modify->addstep_compute(update->ntimestep + 1);
   }
+  if (capflag == CAPS_PLATEN) {
+    for (int k = 0; k < 2; k++) capfix[k]->plane(cappoint[k], capnormal[k]);
+  } else if (capflag == CAPS_Z) {
+    for (int k = 0; k < 2; k++) {
+      cappoint[k][0] = cappoint[k][1] = 0.0;
+      cappoint[k][2] = capvalue[k];
+      capnormal[k][0] = capnormal[k][1] = 0.0;
+      capnormal[k][2] = k ? -1.0 : 1.0;
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
-   flux of F = (x,y,0)/2 through the triangle (a,b,c), optionally only
-   through its part with zlo <= z <= zhi (Sutherland-Hodgman clipping,
+   flux of F = (x,y,0)/2 through the part of the triangle (a,b,c) on the
+   inner side n.(x - P) >= 0 of both planes (Sutherland-Hodgman clipping,
    then a fan from the first vertex; F is linear, so the flux through a
-   triangle is F(centroid) . N / 2)
+   triangle is F(centroid) . N / 2), plus the flux through the triangle
+   (O, q, p) for each edge p -> q of that part, O the point of the plane
+   nearer to the edge's midpoint (close = true).  Interior edges come
+   twice, reversed, and cancel; what is left closes the boundary with flat
+   caps when the boundary lies in the planes (cut edges, sealed end rings).
+   For horizontal planes (close = false) no closure is needed: F is
+   tangential to every horizontal cap, whatever the boundary's height.
 ------------------------------------------------------------------------- */
 
-double FixMembranePressure::volume_flux(const double *a, const double *b, const double *c,
-                                        bool clip, double zlo, double zhi)
+static inline double tri_flux(const double *p0, const double *p1, const double *p2)
+{
+  const double e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e1z = p1[2] - p0[2];
+  const double e2x = p2[0] - p0[0], e2y = p2[1] - p0[1], e2z = p2[2] - p0[2];
+  const double nx = e1y * e2z - e1z * e2y;
+  const double ny = e1z * e2x - e1x * e2z;
+  const double cx = (p0[0] + p1[0] + p2[0]) / 3.0;
+  const double cy = (p0[1] + p1[1] + p2[1]) / 3.0;
+  return 0.25 * (cx * nx + cy * ny);
+}
+
+double FixMembranePressure::capped_flux(const double *a, const double *b, const double *c,
+                                        const double point[2][3], const double normal[2][3],
+                                        bool close)
 {
   double poly[2][8][3];
   int n = 3;
@@ -386,45 +451,43 @@ double FixMembranePressure::volume_flux(const double *a, const double *b, const 
     poly[0][1][k] = b[k];
     poly[0][2][k] = c[k];
   }
+  auto dist = [&](int side, const double *p) {
+    return normal[side][0] * (p[0] - point[side][0]) + normal[side][1] * (p[1] - point[side][1]) +
+        normal[side][2] * (p[2] - point[side][2]);
+  };
   int cur = 0;
-  if (clip) {
-    for (int side = 0; side < 2; side++) {
-      const double z0 = side ? zhi : zlo;
-      const double sgn = side ? -1.0 : 1.0;    // inside: sgn*(z - z0) >= 0
-      int m = 0;
-      for (int i = 0; i < n; i++) {
-        const double *p = poly[cur][i];
-        const double *q = poly[cur][(i + 1) % n];
-        const double dp = sgn * (p[2] - z0), dq = sgn * (q[2] - z0);
-        if (dp >= 0.0) {
-          for (int k = 0; k < 3; k++) poly[1 - cur][m][k] = p[k];
-          m++;
-        }
-        if ((dp >= 0.0) != (dq >= 0.0)) {
-          const double t = dp / (dp - dq);
-          for (int k = 0; k < 3; k++) poly[1 - cur][m][k] = p[k] + t * (q[k] - p[k]);
-          poly[1 - cur][m][2] = z0;
-          m++;
-        }
+  for (int side = 0; side < 2; side++) {
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+      const double *p = poly[cur][i];
+      const double *q = poly[cur][(i + 1) % n];
+      const double dp = dist(side, p), dq = dist(side, q);
+      if (dp >= 0.0) {
+        for (int k = 0; k < 3; k++) poly[1 - cur][m][k] = p[k];
+        m++;
       }
-      n = m;
-      cur = 1 - cur;
-      if (n < 3) return 0.0;
+      if ((dp >= 0.0) != (dq >= 0.0)) {
+        const double t = dp / (dp - dq);
+        for (int k = 0; k < 3; k++) poly[1 - cur][m][k] = p[k] + t * (q[k] - p[k]);
+        m++;
+      }
     }
+    n = m;
+    cur = 1 - cur;
+    if (n < 3) return 0.0;
   }
 
   double flux = 0.0;
   const double *p0 = poly[cur][0];
-  for (int i = 1; i < n - 1; i++) {
-    const double *p1 = poly[cur][i];
-    const double *p2 = poly[cur][i + 1];
-    const double e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e1z = p1[2] - p0[2];
-    const double e2x = p2[0] - p0[0], e2y = p2[1] - p0[1], e2z = p2[2] - p0[2];
-    const double nx = e1y * e2z - e1z * e2y;
-    const double ny = e1z * e2x - e1x * e2z;
-    const double cx = (p0[0] + p1[0] + p2[0]) / 3.0;
-    const double cy = (p0[1] + p1[1] + p2[1]) / 3.0;
-    flux += 0.25 * (cx * nx + cy * ny);
+  for (int i = 1; i < n - 1; i++) flux += tri_flux(p0, poly[cur][i], poly[cur][i + 1]);
+  if (!close) return flux;
+  for (int i = 0; i < n; i++) {
+    const double *p = poly[cur][i];
+    const double *q = poly[cur][(i + 1) % n];
+    // p + q, not (p + q) in another order: the reversed edge gets the same midpoint
+    const double mid[3] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
+    const int side = (dist(0, mid) <= dist(1, mid)) ? 0 : 1;
+    flux += tri_flux(point[side], q, p);
   }
   return flux;
 }
@@ -488,8 +551,7 @@ void FixMembranePressure::accumulate()
   double **x = atom->x;
   const int nlocal = atom->nlocal;
   const double p = pvalue / force->nktv2p;
-  const bool clip = capflag != 0;
-  const double zlo = capvalue[0], zhi = capvalue[1];
+  const bool clip = capflag != CAPS_NONE;
 
   for (int k = 0; k < 6; k++) local[k] = 0.0;
   for (int n = 0; n < nfacetlist; n++) {
@@ -507,13 +569,9 @@ void FixMembranePressure::accumulate()
       // flux of (x,y,0)/2: F(centroid) . N/2, as volume_flux() without clipping
       const double vm = ((a[0] + b[0] + c[0]) * nn[0] + (a[1] + b[1] + c[1]) * nn[1]) / 12.0;
       local[5] += vm;
-      if (clip) {
-        const double zmin = MIN(a[2], MIN(b[2], c[2])), zmax = MAX(a[2], MAX(b[2], c[2]));
-        if (zmin >= zlo && zmax <= zhi)
-          local[4] += vm;
-        else if (zmax > zlo && zmin < zhi)
-          local[4] += volume_flux(a, b, c, true, zlo, zhi);
-      } else
+      if (clip)
+        local[4] += capped_flux(a, b, c, cappoint, capnormal, capflag == CAPS_PLATEN);
+      else
         local[4] += vm;
     }
   }

@@ -61,17 +61,26 @@ class FixMembranePressure : public Fix {
 
   double memory_usage() override;
 
-  // flux of F = (x,y,0)/2 through triangle (a,b,c), clipped to zlo <= z <= zhi
-  // when clip is true; the sum over an oriented surface is its enclosed volume
-  static double volume_flux(const double *a, const double *b, const double *c, bool clip,
-                            double zlo, double zhi);
+  // flux of F = (x,y,0)/2 through the part of triangle (a,b,c) on the inner
+  // side of two planes (point[k], unit normal[k] into the sample), plus, with
+  // close, the flux through the triangle from each edge of that part to the
+  // point of the plane nearer to the edge; summed over an oriented surface
+  // this is the volume between the two planes inside it
+  // (doc/fix_membrane_pressure.rst)
+  static double capped_flux(const double *a, const double *b, const double *c,
+                            const double point[2][3], const double normal[2][3], bool close);
 
  protected:
-  // pressure and the cap planes: a constant or an equal-style variable each
+  // pressure and the cap planes: horizontal planes at heights that are a
+  // constant or an equal-style variable each (caps zlo zhi), or the planes
+  // of two fix platen, tilt included (caps platen ID1 ID2)
+  enum { CAPS_NONE = 0, CAPS_Z = 1, CAPS_PLATEN = 2 };
   double pvalue, capvalue[2];
-  char *pstr, *capstr[2];
+  char *pstr, *capstr[2], *capid[2];
   int pvar, capvar[2];
   int capflag;
+  class FixPlaten *capfix[2];
+  double cappoint[2][3], capnormal[2][3];    // the planes of the last post_force()
   int ilevel_respa;
 
   bigint nfacets;         // total number of facets in the system

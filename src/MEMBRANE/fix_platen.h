@@ -48,6 +48,8 @@ class FixPlaten : public Fix {
   int modify_param(int, char **) override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  // lo or hi: a plane (zcylinder: a cylinder)
+  bool is_plane() const { return side != 0; }
   // the plane of the platen: its pivot and its unit normal into the sample
   void plane(double *point, double *n) const
   {

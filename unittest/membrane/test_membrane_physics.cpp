@@ -2,6 +2,8 @@
 // hand-computed and analytic numbers (serial).
 #include "membrane_geometry.h"
 
+#include "fix_membrane_pressure.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -466,4 +468,123 @@ TEST(FixMembranePressure, TalliedWorkEqualsPressureTimesVolumeChange)
   EXPECT_GT(fabs(e1), 0.0);
   EXPECT_LT(err1, 1e-3);
   EXPECT_NEAR(err1 / err2, 2.0, 0.3);    // first order
+}
+
+// ------------------------------------------------------------------------
+// caps in tilted planes: a prism of M aligned rings (a regular M-gon of
+// circumradius R, its centroid on the axis) cut by planes through the axis
+// at heights h_lo, h_hi has the volume A_M (h_hi - h_lo) whatever the
+// tilts, A_M = M R^2 sin(2 pi/M) / 2 (the first moments of the M-gon vanish)
+// ------------------------------------------------------------------------
+
+static Mesh prism(int M, int L, double R, double hz)
+{
+  Mesh m;
+  auto id = [&](int j, int k) {
+    return j * M + (k % M) + 1;
+  };
+  for (int j = 0; j < L; ++j)
+    for (int k = 0; k < M; ++k)
+      m.x.push_back({R * cos(2 * M_PI * k / M), R * sin(2 * M_PI * k / M), j * hz});
+  // counter-clockwise seen from outside: N = (b - a) x (c - a) points out
+  for (int j = 0; j + 1 < L; ++j)
+    for (int k = 0; k < M; ++k) {
+      m.facets.push_back({id(j, k), id(j, k + 1), id(j + 1, k)});
+      m.facets.push_back({id(j + 1, k), id(j, k + 1), id(j + 1, k + 1)});
+    }
+  return m;
+}
+
+TEST(FixMembranePressure, CappedFluxOfAPrismCutByTiltedPlanes)
+{
+  const int M = 24, L = 13;
+  const double R = 3e-3, hz = 0.5e-3;
+  const Mesh m = prism(M, L, R, hz);
+  const double AM = 0.5 * M * R * R * sin(2 * M_PI / M);
+  struct Case {
+    double hlo, ax_lo, ay_lo, hhi, ax_hi, ay_hi;    // plane z = h + ax x + ay y
+  };
+  const Case cases[] = {{1.2e-3, 0.0, 0.0, 4.7e-3, 0.0, 0.0},
+                        {1.2e-3, 0.0, 0.0, 4.7e-3, 0.15, -0.05},
+                        {0.8e-3, -0.1, 0.2, 5.1e-3, 0.2, 0.1},
+                        {0.0, 0.0, 0.0, 6e-3, 0.0, 0.0}};    // the end rings on the planes
+  for (const auto &cs : cases) {
+    double pt[2][3] = {{0, 0, cs.hlo}, {0, 0, cs.hhi}}, nrm[2][3];
+    const double nlo = sqrt(1 + cs.ax_lo * cs.ax_lo + cs.ay_lo * cs.ay_lo);
+    const double nhi = sqrt(1 + cs.ax_hi * cs.ax_hi + cs.ay_hi * cs.ay_hi);
+    // into the sample: up from the lower plane, down from the upper one
+    nrm[0][0] = -cs.ax_lo / nlo, nrm[0][1] = -cs.ay_lo / nlo, nrm[0][2] = 1 / nlo;
+    nrm[1][0] = cs.ax_hi / nhi, nrm[1][1] = cs.ay_hi / nhi, nrm[1][2] = -1 / nhi;
+    double vol = 0.0;
+    for (const auto &t : m.facets)
+      vol += LAMMPS_NS::FixMembranePressure::capped_flux(
+          m.x[t[0] - 1].data(), m.x[t[1] - 1].data(), m.x[t[2] - 1].data(), pt, nrm, true);
+    const double expect = AM * (cs.hhi - cs.hlo);
+    EXPECT_NEAR(vol, expect, 1e-13 * expect) << "tilts " << cs.ax_hi << " " << cs.ay_hi;
+  }
+}
+
+// the same through fix platen: the upper platen tilted by an off-axis
+// grain, the caps taken from the two platens' planes; first with the plane
+// cutting the prism, then with the top ring sealed to the tilted plane
+// (the last band's quads stay planar, vertical); the horizontal cap
+// through the pivot (caps 0 v_zp) misses the wedges, by about tan(theta) R^3
+TEST(FixMembranePressure, CapsFollowTheTiltedPlaten)
+{
+  const int M = 24;
+  const double R = 3e-3, hz = 0.5e-3;
+  const double AM = 0.5 * M * R * R * sin(2 * M_PI / M);
+  const std::string law = "hooke 1000 0 damping velocity tangential linear_nohistory 0 0";
+  for (int sealed = 0; sealed <= 1; ++sealed) {
+    const int L = sealed ? 10 : 13;    // sealed: the top ring at z = 4.5e-3, the pivot's height
+    const double ztop = 4.5e-3;
+    Mesh m = prism(M, L, R, hz);
+    const std::string data = path(sealed ? "prism_sealed.data" : "prism_cut.data");
+    write_data(data, m, {-4e-3, 4e-3, -4e-3, 4e-3, -1e-3, 7e-3});
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene("-5e-3 5e-3 -5e-3 5e-3 -2e-3 8e-3", data, "0.0", "zero 0", "f f f",
+                " caps platen bot top"));
+    const int n = M * L;
+    l.cmd("create_atoms 1 single 1.8e-3 0.6e-3 4.1e-3 units box\n"
+          "group grain id " + std::to_string(n + 1) + "\n"
+          "set group grain diameter 1e-3 density 7500\n"
+          "variable ztop equal " + num(ztop) + "\n"
+          "fix bot grain platen lo 0.0 granular " + law + "\n"
+          "fix top grain platen hi ${ztop} center 0 0 mass 1e-4 inertia 1e-9 mode velocity 0.0 "
+          "tilt free granular " + law);
+    if (sealed) {
+      l.cmd("variable istop atom id>" + std::to_string(n - M) + "&&id<=" + std::to_string(n) +
+            "\ngroup ring variable istop\nfix_modify top seal ring");
+    }
+    l.cmd("thermo_style custom step f_top[1] f_top[3] f_top[4] f_press[5]\nrun 2000");
+    const double tilt = sqrt(std::pow(l.var("f_top[3]"), 2) + std::pow(l.var("f_top[4]"), 2));
+    EXPECT_GT(tilt, 0.03) << "the platen did not tilt";
+    EXPECT_LT(tilt, 0.4);
+    const double zp = l.var("f_top[1]");
+    EXPECT_NEAR(zp, ztop, 1e-15);    // velocity 0: the pivot stays
+    const double expect = AM * zp;
+    EXPECT_NEAR(l.var("f_press[5]"), expect, 1e-12 * expect) << "sealed " << sealed;
+    if (sealed) {
+      // the ring is on the plane: its nodes' heights differ by about 2 R tan(theta)
+      auto x = l.gather("x", 3);
+      double zmin = 1e30, zmax = -1e30;
+      for (int i = n - M; i < n; ++i) {
+        zmin = std::min(zmin, x[3 * i + 2]);
+        zmax = std::max(zmax, x[3 * i + 2]);
+      }
+      EXPECT_GT(zmax - zmin, R * tilt);
+    }
+    // horizontal caps at the pivot's height (what the triaxial inputs used
+    // before): off by a first-order amount, so this test tells them apart
+    auto x = l.gather("x", 3);
+    const double hpt[2][3] = {{0, 0, 0}, {0, 0, zp}}, hnrm[2][3] = {{0, 0, 1}, {0, 0, -1}};
+    double vh = 0.0;
+    for (const auto &t : m.facets)
+      vh += LAMMPS_NS::FixMembranePressure::capped_flux(&x[3 * (t[0] - 1)], &x[3 * (t[1] - 1)],
+                                                        &x[3 * (t[2] - 1)], hpt, hnrm, false);
+    if (sealed)
+      EXPECT_GT(std::abs(vh - expect), 0.1 * tilt * R * R * R);
+    else
+      EXPECT_NEAR(vh, expect, 1e-12 * expect);    // the cut prism: the same volume
+  }
 }
