@@ -7,8 +7,9 @@
 # Start it again after a kill or a reboot with the same command: it goes on
 # where the restarts are.  Environment: NP (MPI ranks, 1), NICE (19),
 # AFTER_PID (wait until that process has ended before starting: to chain
-# onto a preparation already running), LMP_VARS (more -var options for
-# in.run, e.g. "-var energy yes").
+# onto a preparation already running), LMP_VARS (-var options for in.run,
+# default "-var dt 3e-6 -var tshare 3" as run.sh; e.g. add "-var energy yes"),
+# OUT (output folder, default out-<scale>), SEED (the grains' placement).
 # Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
 # in.run, the files they include (in.seal, in.tshare, in.guard, scale.<scale>) and the
 # parameter file, frozen at the launch (LAMMPS rereads its input file at every
@@ -26,7 +27,10 @@ strain=${4:-0.10}
 NP=${NP:-1}
 NICE=${NICE:-19}
 here=$(cd "$(dirname "$0")" && pwd)
-out=$here/out-$scale
+out=${OUT:-$here/out-$scale}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+LMP_VARS=${LMP_VARS:--var dt 3e-6 -var tshare 3}
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
 # Open MPI binds the ranks of each mpirun -np 1|2 to cores 0 (and 1): jobs
 # started side by side would share core 0 (two 1-rank runs: half a core each)
@@ -36,7 +40,7 @@ if [ -n "$AFTER_PID" ]; then
   echo "$(date '+%F %T') waiting for pid $AFTER_PID (pid $$)" >> "$out/background.log"
   while kill -0 "$AFTER_PID" 2>/dev/null; do sleep 30; done
 fi
-bash gen.sh "$scale" /usr/bin/python3 > /dev/null
+SEED=${SEED:-20051} bash gen.sh "$scale" /usr/bin/python3 "$out" > /dev/null
 launch=$(date +%Y%m%d-%H%M%S)
 frozen=$(bash freeze.sh "$out" "$scale" "$launch")
 say() { echo "$(date '+%F %T') $*" >> "$out/background.log"; }

@@ -1,6 +1,7 @@
 #!/bin/bash
 # Writes the initial data files of a scale into out-$scale/ (used by run.sh):
 #   bash gen.sh demo|small|paper [python] [output folder, default out-$scale]
+# Environment: SEED (the grains' placement, default 20051)
 set -e
 scale=${1:-demo}
 py=${2:-/usr/bin/python3}
@@ -14,7 +15,8 @@ read Rc Rm Hnom Hc B Z1 <<< $(awk -v s=$s 'BEGIN{Rc=10.5e-3*s; Rm=Rc+0.5e-3; H=4
   printf "%.10g %.10g %.10g %.10g %.10g %.10g\n", Rc, Rm, H, 3*H, 1.6*Rm+1e-3, 3*H+1e-3}')
 box="-$B,$B,-$B,$B,-1e-3,$Z1"
 if [ ! -f "$out/data.grains" ]; then
-  $py "$tools/triaxial_sample.py" --grains $N --radius $Rc --height $Hc --box=$box -o "$out/data.grains"
+  $py "$tools/triaxial_sample.py" --grains $N --radius $Rc --height $Hc --box=$box \
+      --seed ${SEED:-20051} -o "$out/data.grains"
 fi
 if [ ! -f "$out/data.membrane" ]; then
   $py "$tools/membrane_lattice.py" --radius $Rm --height $Hnom --grains-types 1 --box=$box \

@@ -5,7 +5,12 @@
 #   bash examples/triaxial/run.sh paper [/path/to/lmp]   preparation + runs a-d to 25 %
 # Environment: NP (MPI ranks, 2), PY (python with numpy+matplotlib, /usr/bin/python3),
 # RUNS (override the list of runs), STRAIN (override the final strain),
-# OUT (output folder, default examples/triaxial/out-<scale>).
+# OUT (output folder, default examples/triaxial/out-<scale>), SEED (the grains'
+# random placement, tools/triaxial_sample.py, default 20051), DT and TSHARE
+# (time step and tshare of the runs, default 3e-6 and 3: within 0.5 % of the
+# dt -> 0 curve, bench/accuracy; the preparation keeps the paper's 1e-6 and
+# the two-body dashpot).  Fails when a log says that a restart's per-atom
+# data of a fix went unused (a contact history not read back).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
 # Started again it goes on: the preparation from out-<scale>/prep.stage, each run
 # from its restart (delete out-<scale>/ to start over).  LAMMPS runs copies of the
@@ -21,8 +26,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 NP=${NP:-2}
 PY=${PY:-/usr/bin/python3}
 case $scale in
-  demo)  runs=${RUNS:-c};       strain=${STRAIN:-0.10}; extra="-var maxrelax 30000" ;;
-  small) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="-var maxrelax 60000" ;;
+  demo)  runs=${RUNS:-c};       strain=${STRAIN:-0.10}; extra="" ;;
+  small) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
   paper) runs=${RUNS:-a b c d}; strain=${STRAIN:-0.25}; extra="" ;;
   *) echo "scale must be demo, small or paper"; exit 1 ;;
 esac
@@ -35,19 +40,27 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 cd "$here"
 t0=$(date +%s)
-bash gen.sh $scale $PY "$out"
+SEED=${SEED:-20051} bash gen.sh $scale $PY "$out"
 frozen=$(bash freeze.sh "$out" $scale run-$(date +%Y%m%d-%H%M%S))
 if [ ! -f "$out/prep.restart" ]; then
   (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" $extra \
-      -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare")
+      -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare") \
+    || { grep -h "ERROR" "$out/log.prepare" "$out/screen.prepare" | tail -3; exit 1; }
 fi
 grep '^PREP' "$out/log.prepare" || true
 t1=$(date +%s)
 for r in $runs; do
   (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" -var run $r \
-      -var strain_max $strain -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
+      -var strain_max $strain -var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} \
+      -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
+  grep '^RUN' "$out/log.run_$r" | head -2
   grep '^PROGRESS' "$out/log.run_$r" | tail -1
 done
+if grep -l "Unused restart file" "$out"/log.* "$out"/screen.* 2>/dev/null; then
+  echo "ERROR: run.sh: a restart's per-atom fix data went unused (contact history lost):"
+  grep -h -A1 "Unused restart file" "$out"/log.* | head -6
+  exit 1
+fi
 t2=$(date +%s)
 $PY "$here/../../tools/triaxial_analysis.py" "$out" --strain 0.10 > "$out/analysis.txt"
 echo "wall time: preparation $((t1-t0)) s, runs $((t2-t1)) s, total $(( $(date +%s)-t0 )) s"
