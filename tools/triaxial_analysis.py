@@ -1,33 +1,100 @@
 #!/usr/bin/env python3
 """Analysis of the triaxial runs of examples/triaxial (Fazekas et al.).
 
-    /usr/bin/python3 tools/triaxial_analysis.py examples/triaxial/out-demo [--strain 0.10]
+    /usr/bin/python3 tools/triaxial_analysis.py OUTDIR [--strain 0.10,0.25]
+        [--strain S ...] [--log] [--frac 0.15] [--azimuth DEG]
+        [--inset-max R] [--sigma-c PA] [--ks N_PER_M] [--rm M]
 
-Reads curve.run_X.dat (fix ave/time of in.run), dump.run_X.NNN (per-grain
-dumps with rotational energy) and prep.vars from the output folder and writes
-there:
-  stress.png        sigma/sigma0 vs axial strain, all runs (inset: low ratios)
-  volumetric.png    volumetric strain vs axial strain
-  tilt.png          tilt angles of the upper platen (degrees)
-  section_X.png     vertical cross section through the axis at the chosen
-                    strain, grains coloured by rotational energy (log scale)
-  analysis.json     numbers: f0, sigma0, peak ratio and its strain (searched
-                    from 0.5 % strain on, after the start transient), largest
-                    tilt, values at chosen strains, grains outside, band
-                    morphology; for a tilted platen the azimuth of its
-                    normal and its angle to the band plane's normal (as
-                    axes, 0-90 degrees) at the section strain; for each
-                    pair of runs the largest and mean relative difference of
-                    sigma/sigma0 (smoothed over 0.5 %) up to 15 % strain
-  band_X.png        the band grains (highest rotational energy) with the
+Reads from OUTDIR: curve.run_X.dat (X = a, b, c, d; fix ave/time of in.run,
+columns as in in.curve: step, strain, sigma (Pa), sigma/sigma0, volumetric
+strain, tilt x, tilt y, platen contacts, grains outside, largest node axis
+distance, rotational energy, force on the upper ring, enclosed volume V,
+sigma/(F0/A); '#' lines, also repeated headers in the middle, are skipped;
+of the lines of one step, written again after a restart, the last is kept;
+older files without the last column work, ratioF is then absent), the
+per-grain dumps dump.run_X.NNN (strain NNN/1000; id type x y z radius c_erot
+omegax omegay omegaz) and prep.vars ("variable NAME equal VALUE": H0, V0,
+sigma0, f0, f0mem, F0, ...).  Writes into OUTDIR:
+
+  stress.png        sigma/sigma0 vs axial strain, all runs; inset: the first
+                    1 % of strain (y range from the data there, dotted line
+                    at sigma/sigma0 = 1)
+  stress_F0.png     the same curves as sigma/(F0/A) (F0 the preparation's
+                    axial load, A = pi Rm^2), same inset (no line); only when
+                    some curve has the ratioF column
+  volumetric.png    volumetric strain (> 0: compaction) vs axial strain
+  tilt.png          tilt angles of the upper platen about x and y (degrees)
+  section_X_SSS.png for every strain S of --strain (SSS = 1000 S, 3 digits,
+                    e.g. section_c_100.png) and every run with
+                    dump.run_X.SSS: the grains within half a mean diameter of
+                    the vertical plane through the axis along the fitted
+                    band plane's dip (or --azimuth degrees), drawn as their
+                    cuts, coloured by rotational energy: linear by default,
+                    from 0 to the 99th percentile of the grains in the
+                    section, clipped above; --log: log10 of it, from the 5th
+                    percentile of all grains to the section's largest value
+  band_X_SSS.png    the band grains (top --frac by rotational energy) with the
                     fitted plane (section along its dip) and cones (rho-z)
-Band morphology (per dump at the chosen strain): tools/triaxial_morphology.py
-(one plane vs a pair of coaxial cones fitted to the top `--frac` (15 %) of
-the grains by rotational energy; inclination, thickness in mean diameters,
-band contrast against uniformly spread points, axisymmetry index; its
-docstring defines every number).  The section is the vertical plane through
-the axis that contains the fitted plane's dip direction (the inclined band
-shows its true dip there), or `--azimuth` degrees.
+  analysis.json     (also printed to stdout):
+    prep            prep.vars
+    runs[X]         strain_reached; peak_ratio, peak_strain (the largest
+                    sigma/sigma0 from PEAK_FROM = 0.5 % strain on);
+                    peak_ratioF (the largest sigma/(F0/A) from 0.5 % on;
+                    null without that column); tilt_max_deg, tilt_final_deg
+                    [about x, about y], grains_outside_max; ratio_at_S,
+                    epsv_at_S (interpolated, S = 0.01 0.02 0.05 0.10 0.15
+                    0.20 0.25, where the curve reaches S - 0.001);
+                    start_ratio (sigma/sigma0 of the curve's first point,
+                    the average over the first nfine steps of the run,
+                    strain about 0); points_below_0.005
+                    (number of curve points with strain < 0.005);
+                    last1pct_ratio, last1pct_ratio_sd (mean and standard
+                    deviation (ddof 0) of sigma/sigma0 over the points with
+                    strain >= strain_reached - 0.01); windows, windows_sd,
+                    windows_n ({"0.01": ..., ...}: mean, standard deviation
+                    (ddof 0, a noise estimate) and number of the points with
+                    strain in [s - 0.005, s + 0.005], s = 0.01 ... 0.25 step
+                    0.01, for every s the curve reaches to within 0.001;
+                    the last window may thus be one-sided);
+                    mohr_coulomb (below);
+                    at["S"] per section strain S ("0.10", two decimals, three
+                    where needed) with a dump: morphology (the dict of
+                    tools/triaxial_morphology.py), band_inclination_deg (the
+                    fitted plane's angle from the horizontal), band_minus_mc_deg
+                    and band_minus_mc_eff_deg (that minus the Mohr-Coulomb
+                    inclinations below), tilt_azimuth_deg and tilt_vs_band_deg
+                    (below), section {file, scale, clim [lo, hi], azimuth_deg,
+                    n_grains}, band_plot; and, for compatibility, morphology,
+                    tilt_azimuth_deg, tilt_vs_band_deg of the FIRST --strain
+                    given directly in runs[X] (when its dump exists)
+    pairs[XY]       for each pair of runs the largest and mean relative
+                    difference of sigma/sigma0 (smoothed over 0.5 %) from
+                    0.5 % up to 15 % strain (or the strain both reached)
+
+Mohr-Coulomb (runs[X]["mohr_coulomb"]): sigma1 = the axial stress sigma
+(Pa) at the peak of sigma/sigma0, sigma3 = sigma_c (--sigma-c, default the
+sigma_c of potentials/fazekas2005.params, else 500 Pa); phi_peak_deg =
+asin((sigma1 - sigma3)/(sigma1 + sigma3)), inclination_mc_deg = 45 + phi/2,
+the angle between the Mohr-Coulomb failure plane and the horizontal (sigma1
+is vertical); the same with sigma3_eff = sigma_c + sqrt(3) ks / Rm, the
+membrane's hoop term (ks: --ks, default the params file's ks, else 0.5 N/m;
+Rm: --rm, default 10.5e-3 s + 0.5e-3 m, the membrane node radius, with the
+scale s = H0/0.046 rounded to the nearest of 0.25, 0.5, 1; null without H0):
+phi_peak_eff_deg, inclination_mc_eff_deg.  Also stored: sigma1, ks, Rm,
+scale, band_inclination_deg {"S": ...}.  The band's measured inclination
+(morphology "plane" -> "inclination_deg") is acos|n_z| of the fitted plane's
+unit normal, i.e. already the angle between the band plane and the
+horizontal (0: horizontal band), the same convention as 45 + phi/2; it is
+used unconverted.
+
+Band morphology (per dump): tools/triaxial_morphology.py (one plane vs a
+pair of coaxial cones fitted to the top `--frac` (15 %) of the grains by
+rotational energy; inclination, thickness in mean diameters, band contrast
+against uniformly spread points, axisymmetry index; its docstring defines
+every number), with H = H0 (1 - S).  For a platen tilted by more than 0.5
+degrees at S: tilt_azimuth_deg, the azimuth of its normal (u_x ~ tan(ty),
+u_y ~ -tan(tx)), and tilt_vs_band_deg, its angle to the band plane's dip
+azimuth as axes (0-90 degrees).
 """
 import argparse
 import glob
@@ -46,26 +113,52 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import triaxial_morphology as tm  # noqa: E402
 
 PEAK_FROM = 0.005   # strain from which the peak ratio is searched
+WINDOW = 0.005      # half width of the window means
 COLS = ["step", "strain", "sigma", "ratio", "epsv", "tx", "ty", "ncont", "nout", "rmaxn",
-        "erot", "fring", "V"]
+        "erot", "fring", "V", "ratioF"]
 LABEL = {"a": "(a) $u_0$, tilt free", "b": "(b) $u_0$, tilt frozen",
          "c": "(c) $2u_0$, tilt free", "d": "(d) $2u_0$, tilt frozen"}
+PARAMS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "potentials",
+                      "fazekas2005.params")
+SCALES = (0.25, 0.5, 1.0)
+H_PAPER = 0.046
 
 
 def read_vars(path):
     out = {}
     if not os.path.exists(path):
         return out
-    for line in open(path):
+    with open(path) as f:
+        lines = f.readlines()
+    for line in lines:
         m = re.match(r"\s*variable\s+(\S+)\s+equal\s+(\S+)", line)
         if m:
             out[m.group(1)] = float(m.group(2))
     return out
 
 
+def read_params(path=PARAMS):
+    """the numeric 'variable NAME index VALUE' lines of the parameter file"""
+    out = {}
+    if not os.path.exists(path):
+        return out
+    with open(path) as f:
+        lines = f.readlines()
+    for line in lines:
+        m = re.match(r"\s*variable\s+(\S+)\s+index\s+(\S+)", line)
+        if m:
+            try:
+                out[m.group(1)] = float(m.group(2))
+            except ValueError:
+                pass
+    return out
+
+
 def read_curve(path):
     rows = []
-    for line in open(path):
+    with open(path) as f:
+        lines = f.readlines()
+    for line in lines:
         if line.startswith("#") or not line.strip():
             continue
         rows.append([float(v) for v in line.split()])
@@ -99,10 +192,14 @@ def rotate(dump, azim_deg):
     return u, v
 
 
-def section(dump, path, title, slab, azim=0.0):
+def section(dump, path, title, slab, azim=0.0, log=False):
+    """vertical section through the axis at azimuth azim: the grains within
+    slab of the plane, drawn as their cuts and coloured by rotational energy,
+    linear from 0 to the 99th percentile of these grains (clipped above) or,
+    with log, log10 from the 5th percentile of all grains to the section's
+    largest value; returns the colour scale"""
     xs, y = rotate(dump, azim)
     m = np.abs(y) < slab
-    e = np.maximum(dump["c_erot"][m], 1e-30)
     w = xs.max() - xs.min() + 2e-3
     h = dump["z"].max() - dump["z"].min() + 2e-3
     fig, ax = plt.subplots(figsize=(4.2, min(9.0, 1.6 + 3.0 * h / w)))
@@ -110,11 +207,21 @@ def section(dump, path, title, slab, azim=0.0):
     from matplotlib.patches import Circle
     r = np.sqrt(np.maximum(dump["radius"][m] ** 2 - y[m] ** 2, 0))
     pc = PatchCollection([Circle((x, z), rr) for x, z, rr in zip(xs[m], dump["z"][m], r)],
-                         cmap="Reds")
-    le = np.log10(e)
-    lo = np.percentile(np.log10(np.maximum(dump["c_erot"], 1e-30)), 5)
-    pc.set_array(le)
-    pc.set_clim(lo, le.max())
+                         cmap="Reds", edgecolor="0.55", linewidths=0.2)
+    if log:
+        e = np.log10(np.maximum(dump["c_erot"][m], 1e-30))
+        lo = float(np.percentile(np.log10(np.maximum(dump["c_erot"], 1e-30)), 5))
+        hi = float(e.max()) if e.size else lo + 1.0
+        label, extend = "log10 rotational energy (J)", "min"
+    else:
+        e = dump["c_erot"][m]
+        lo = 0.0
+        hi = float(np.percentile(e, 99)) if e.size else 0.0
+        label, extend = "rotational energy (J), linear\n0 to the section's 99th percentile", "max"
+    if not hi > lo:
+        hi = lo + (abs(lo) if lo else 1e-30)
+    pc.set_array(e)
+    pc.set_clim(lo, hi)
     ax.add_collection(pc)
     ax.set_xlim(xs.min() - 1e-3, xs.max() + 1e-3)
     ax.set_ylim(dump["z"].min() - 1e-3, dump["z"].max() + 1e-3)
@@ -122,10 +229,13 @@ def section(dump, path, title, slab, azim=0.0):
     ax.set_xlabel("horizontal, azimuth %.0f deg (m)" % azim)
     ax.set_ylabel("z (m)")
     ax.set_title(title, fontsize=9)
-    fig.colorbar(pc, ax=ax, label="log10 rotational energy (J)", shrink=0.7)
+    cb = fig.colorbar(pc, ax=ax, shrink=0.7, extend=extend)
+    cb.set_label(label, fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+    return {"file": os.path.basename(path), "scale": "log10" if log else "linear",
+            "clim": [lo, hi], "azimuth_deg": float(azim), "n_grains": int(m.sum())}
 
 
 def smoothed(c, grid, width=0.005):
@@ -189,18 +299,141 @@ def band_plot(dump, m, path, title):
     plt.close(fig)
 
 
-def main():
+def stress_plot(curves, key, ylab, path, line1=True, inset_max=None):
+    """key vs strain for the curves that have it; inset: the first 1 % of
+    strain, y from the data there (dotted line at 1 with line1)"""
+    cv = {run: c for run, c in curves.items() if key in c}
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run, c in cv.items():
+        ax.plot(c["strain"], c[key], label=LABEL.get(run, run), lw=1)
+    ax.set_xlabel("axial strain")
+    ax.set_ylabel(ylab)
+    ax.legend(fontsize=8, loc="upper right")
+    if cv:
+        # main axes from 0 (the curves lie in the upper half, the inset and
+        # the legend below them)
+        top = max(float(np.nanmax(c[key][c["strain"] >= PEAK_FROM])) if np.any(c["strain"] >= PEAK_FROM)
+                  else float(np.nanmax(c[key])) for c in cv.values())
+        ax.set_ylim(0, 1.25 * top)
+        ax.set_xlim(0, None)
+        ins = ax.inset_axes([0.45, 0.1, 0.5, 0.33])
+        lo, hi = [], []
+        for run, c in cv.items():
+            ins.plot(c["strain"], c[key], lw=0.8)
+            v = c[key][c["strain"] <= 0.01]
+            v = v[np.isfinite(v)]
+            if v.size:
+                lo.append(v.min())
+                hi.append(v.max())
+        ins.set_xlim(0, 0.01)
+        if lo:
+            y0, y1 = min(lo), max(hi)
+            pad = 0.05 * (y1 - y0) if y1 > y0 else 0.05 * max(abs(y1), 1e-12)
+            ins.set_ylim(y0 - pad, inset_max or (y1 + pad))
+        if line1:
+            ins.axhline(1.0, color="k", lw=0.6, ls=":")
+        ins.tick_params(labelsize=6)
+        ins.set_title("first 1 % of strain", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def strain_key(s):
+    """'0.10' (two decimals, three where needed)"""
+    return f"{s:.2f}" if abs(100 * s - round(100 * s)) < 1e-9 else f"{s:.3f}"
+
+
+def parse_strains(values):
+    out = []
+    for v in values or ["0.10,0.25"]:
+        for t in str(v).split(","):
+            if t.strip():
+                s = float(t)
+                if all(abs(s - o) > 1e-12 for o in out):
+                    out.append(s)
+    return out
+
+
+def curve_numbers(c):
+    """start_ratio, points_below_0.005, last 1 %, window means (module doc)"""
+    s, r = c["strain"], c["ratio"]
+    smax = float(s.max())
+    out = {"start_ratio": float(r[0]),
+           "points_below_0.005": int(np.sum(s < 0.005))}
+    last = s >= smax - 0.01
+    out["last1pct_ratio"] = float(r[last].mean())
+    out["last1pct_ratio_sd"] = float(r[last].std())
+    win, wsd, wn = {}, {}, {}
+    for k in range(1, 26):
+        w = k / 100.0
+        if smax < w - 1e-3:
+            break
+        m = (s >= w - WINDOW - 1e-12) & (s <= w + WINDOW + 1e-12)
+        if m.any():
+            key = f"{w:.2f}"
+            win[key] = float(r[m].mean())
+            wsd[key] = float(r[m].std())
+            wn[key] = int(m.sum())
+    out["windows"], out["windows_sd"], out["windows_n"] = win, wsd, wn
+    return out
+
+
+def scale_of(H0):
+    """the scale s: H0/0.046 rounded to the nearest of SCALES"""
+    if not H0:
+        return None
+    return min(SCALES, key=lambda v: abs(H0 / H_PAPER - v))
+
+
+def mohr_coulomb(sigma1, sigma3, ks, Rm):
+    """peak friction angle and band inclination from the horizontal (module doc)"""
+    def phi(s3):
+        if not s1 + s3 > 0:
+            return None
+        return math.degrees(math.asin(max(-1.0, min(1.0, (s1 - s3) / (s1 + s3)))))
+    s1 = float(sigma1)
+    p = phi(sigma3)
+    out = {"sigma1": s1, "sigma3": float(sigma3), "phi_peak_deg": p,
+           "inclination_mc_deg": None if p is None else 45.0 + 0.5 * p,
+           "ks": ks, "Rm": Rm, "sigma3_eff": None, "phi_peak_eff_deg": None,
+           "inclination_mc_eff_deg": None}
+    if ks is not None and Rm:
+        s3e = float(sigma3) + math.sqrt(3.0) * ks / Rm
+        pe = phi(s3e)
+        out.update({"sigma3_eff": s3e, "phi_peak_eff_deg": pe,
+                    "inclination_mc_eff_deg": None if pe is None else 45.0 + 0.5 * pe})
+    return out
+
+
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("outdir")
-    ap.add_argument("--strain", type=float, default=0.10, help="strain of sections/morphology")
+    ap.add_argument("--strain", action="append", default=None,
+                    help="strain(s) of sections/morphology: repeat or comma list (default 0.10,0.25)")
+    ap.add_argument("--log", action="store_true",
+                    help="log10 colour scale of the sections (default: linear)")
     ap.add_argument("--frac", type=float, default=0.15, help="fraction of band grains")
     ap.add_argument("--azimuth", type=float, default=None,
                     help="azimuth of the section plane (default: the band plane's dip)")
     ap.add_argument("--inset-max", type=float, default=None,
-                    help="upper ratio of the inset (default: 1.5)")
-    a = ap.parse_args()
+                    help="upper ratio of the inset (default: from the data)")
+    ap.add_argument("--sigma-c", type=float, default=None,
+                    help="confining pressure sigma3 (Pa; default: potentials/fazekas2005.params, else 500)")
+    ap.add_argument("--ks", type=float, default=None,
+                    help="membrane spring constant (N/m; default: the params file, else 0.5)")
+    ap.add_argument("--rm", type=float, default=None,
+                    help="membrane radius (m; default 10.5e-3 s + 0.5e-3, s from H0)")
+    a = ap.parse_args(argv)
+    strains = parse_strains(a.strain)
     od = a.outdir
     pv = read_vars(os.path.join(od, "prep.vars"))
+    par = read_params()
+    sigma_c = a.sigma_c if a.sigma_c is not None else par.get("sigma_c", 500.0)
+    ks = a.ks if a.ks is not None else par.get("ks", 0.5)
+    H0 = pv.get("H0", None)
+    scale = scale_of(H0)
+    Rm = a.rm if a.rm is not None else (10.5e-3 * scale + 0.5e-3 if scale else None)
     res = {"prep": pv, "runs": {}}
     curves = {}
     for f in sorted(glob.glob(os.path.join(od, "curve.run_*.dat"))):
@@ -209,36 +442,16 @@ def main():
         if c is not None:
             curves[run] = c
 
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for run, c in curves.items():
-        ax.plot(c["strain"], c["ratio"], label=LABEL.get(run, run), lw=1)
-    ax.set_xlabel("axial strain")
-    ax.set_ylabel(r"$\sigma/\sigma_0$")
-    ax.legend(fontsize=8, loc="upper right")
-    if curves:
-        # main axes from 0 (the curves lie in the upper half, the inset and
-        # the legend below them); the start transient is allowed to leave it
-        top = max(float(np.max(c["ratio"][c["strain"] >= PEAK_FROM])) if np.any(c["strain"] >= PEAK_FROM)
-                  else float(np.max(c["ratio"])) for c in curves.values())
-        ax.set_ylim(0, 1.25 * top)
-        ax.set_xlim(0, None)
-        ins = ax.inset_axes([0.45, 0.1, 0.5, 0.33])
-        for run, c in curves.items():
-            ins.plot(c["strain"], c["ratio"], lw=0.8)
-        smax = max(c["strain"].max() for c in curves.values())
-        ins.set_xlim(0, min(0.02, smax))
-        ins.set_ylim(0, a.inset_max or 1.1 * top)
-        ins.axhline(1.0, color="k", lw=0.4, ls=":")
-        ins.tick_params(labelsize=6)
-        ins.set_title("low strain", fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(od, "stress.png"), dpi=120)
-    plt.close(fig)
+    stress_plot(curves, "ratio", r"$\sigma/\sigma_0$", os.path.join(od, "stress.png"),
+                inset_max=a.inset_max)
+    if any("ratioF" in c for c in curves.values()):
+        stress_plot(curves, "ratioF", r"$\sigma/(F_0/A)$", os.path.join(od, "stress_F0.png"),
+                    line1=False)
 
-    for key, fname, ylab, scale in (("epsv", "volumetric.png", "volumetric strain (>0: compaction)", 1.0),):
+    for key, fname, ylab, scl in (("epsv", "volumetric.png", "volumetric strain (>0: compaction)", 1.0),):
         fig, ax = plt.subplots(figsize=(6, 4))
         for run, c in curves.items():
-            ax.plot(c["strain"], c[key] * scale, label=LABEL.get(run, run), lw=1)
+            ax.plot(c["strain"], c[key] * scl, label=LABEL.get(run, run), lw=1)
         ax.axhline(0, color="k", lw=0.5)
         ax.set_xlabel("axial strain")
         ax.set_ylabel(ylab)
@@ -259,51 +472,76 @@ def main():
     fig.savefig(os.path.join(od, "tilt.png"), dpi=120)
     plt.close(fig)
 
-    H0 = pv.get("H0", None)
     for run, c in curves.items():
-        # the peak after the start transient (the platen goes from rest to
-        # its velocity in one step: a spike within the first 0.2 %)
         late = np.flatnonzero(c["strain"] >= PEAK_FROM)
         i = int(late[np.argmax(c["ratio"][late])]) if late.size else int(np.argmax(c["ratio"]))
         tilt = np.degrees(np.hypot(c["tx"], c["ty"]))
         r = {"strain_reached": float(c["strain"].max()),
              "peak_ratio": float(c["ratio"][i]), "peak_strain": float(c["strain"][i]),
+             "peak_ratioF": None,
              "tilt_max_deg": float(tilt.max()),
              "grains_outside_max": float(c["nout"].max()),
              "tilt_final_deg": [float(np.degrees(c["tx"][-1])), float(np.degrees(c["ty"][-1]))]}
+        if "ratioF" in c:
+            rf = c["ratioF"][late] if late.size else c["ratioF"]
+            if np.any(np.isfinite(rf)):
+                r["peak_ratioF"] = float(np.nanmax(rf))
         for s in (0.01, 0.02, 0.05, 0.10, 0.15, 0.20, 0.25):
             if c["strain"].max() >= s - 1e-3:
                 r[f"ratio_at_{s:.2f}"] = float(np.interp(s, c["strain"], c["ratio"]))
                 r[f"epsv_at_{s:.2f}"] = float(np.interp(s, c["strain"], c["epsv"]))
-        pm = int(round(1000 * a.strain))
-        dp = os.path.join(od, f"dump.run_{run}.{pm:03d}")
-        if os.path.exists(dp):
+        r.update(curve_numbers(c))
+        mc = mohr_coulomb(c["sigma"][i], sigma_c, ks, Rm)
+        mc["scale"] = scale
+        mc["band_inclination_deg"] = {}
+        r["mohr_coulomb"] = mc
+        r["at"] = {}
+        for k, S in enumerate(strains):
+            pm = int(round(1000 * S))
+            dp = os.path.join(od, f"dump.run_{run}.{pm:03d}")
+            if not os.path.exists(dp):
+                continue
             d = read_dump(dp)
-            H = H0 * (1 - a.strain) if H0 else d["z"].max()
+            H = H0 * (1 - S) if H0 else d["z"].max()
             m = morphology(d, H, a.frac)
-            r["morphology"] = m
+            at = {"morphology": m}
+            # the plane's inclination is acos|n_z|: from the horizontal, as 45 + phi/2
+            bi = float(m["plane"]["inclination_deg"])
+            at["band_inclination_deg"] = bi
+            for k1, k2 in (("band_minus_mc_deg", "inclination_mc_deg"),
+                           ("band_minus_mc_eff_deg", "inclination_mc_eff_deg")):
+                at[k1] = None if mc[k2] is None else bi - mc[k2]
+            mc["band_inclination_deg"][strain_key(S)] = bi
             # platen normal at that strain: u_x ~ tan(ty), u_y ~ -tan(tx) (fix platen)
-            tx = float(np.interp(a.strain, c["strain"], c["tx"]))
-            ty = float(np.interp(a.strain, c["strain"], c["ty"]))
+            tx = float(np.interp(S, c["strain"], c["tx"]))
+            ty = float(np.interp(S, c["strain"], c["ty"]))
             if math.hypot(tx, ty) > math.radians(0.5):
                 taz = math.degrees(math.atan2(-math.tan(tx), math.tan(ty)))
-                r["tilt_azimuth_deg"] = taz
+                at["tilt_azimuth_deg"] = taz
                 # angle between the platen normal's and the band normal's
                 # horizontal directions, as axes (0: the same vertical plane)
                 dd = abs((taz - m["plane"]["dip_azimuth_deg"]) % 180.0)
-                r["tilt_vs_band_deg"] = min(dd, 180.0 - dd)
+                at["tilt_vs_band_deg"] = min(dd, 180.0 - dd)
             az = a.azimuth if a.azimuth is not None else m["plane"]["dip_azimuth_deg"]
-            section(d, os.path.join(od, f"section_{run}.png"),
-                    f"{LABEL.get(run, run)}, strain {a.strain:.2f}\n"
-                    f"section through the axis, slab 1 d", slab=0.5 * 2 * np.mean(d["radius"]),
-                    azim=az)
-            band_plot(d, m, os.path.join(od, f"band_{run}.png"),
-                      f"{LABEL.get(run, run)}, strain {a.strain:.2f}, top {100 * a.frac:.0f} % rotation")
+            at["section"] = section(
+                d, os.path.join(od, f"section_{run}_{pm:03d}.png"),
+                f"{LABEL.get(run, run)}, strain {S:.2f}\n"
+                f"section through the axis, slab 1 d", slab=0.5 * 2 * np.mean(d["radius"]),
+                azim=az, log=a.log)
+            at["band_plot"] = f"band_{run}_{pm:03d}.png"
+            band_plot(d, m, os.path.join(od, at["band_plot"]),
+                      f"{LABEL.get(run, run)}, strain {S:.2f}, top {100 * a.frac:.0f} % rotation")
+            r["at"][strain_key(S)] = at
+            if k == 0:   # the first strain given, under the old keys
+                for key in ("morphology", "tilt_azimuth_deg", "tilt_vs_band_deg"):
+                    if key in at:
+                        r[key] = at[key]
         res["runs"][run] = r
     res["pairs"] = compare_runs(curves)
     with open(os.path.join(od, "analysis.json"), "w") as f:
         json.dump(res, f, indent=1)
     print(json.dumps(res, indent=1))
+    return res
 
 
 if __name__ == "__main__":

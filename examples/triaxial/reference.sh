@@ -3,14 +3,19 @@
 #   bash examples/triaxial/reference.sh small "the exact command that made them"
 # curves, prep.vars, plots, analysis.json/txt, and summary.txt (the command,
 # the PREP lines of the preparation, the RUN/PROGRESS lines of every run and
-# background.log when there is one).  Dumps and restarts stay in out-<scale>/.
+# background.log when there is one) and the LAMMPS logs, gzipped, in logs/.
+# Dumps and restarts stay in out-<scale>/.  Environment: OUT (default
+# out-<scale>), REF (default reference-<scale>).
 set -e
 scale=${1:?scale}
 cmd=${2:-"(command not given)"}
 here=$(cd "$(dirname "$0")" && pwd)
-out=$here/out-$scale
-ref=$here/reference-$scale
-mkdir -p "$ref"
+out=${OUT:-$here/out-$scale}
+ref=${REF:-$here/reference-$scale}
+mkdir -p "$ref/logs"
+for l in "$out"/log.prepare* "$out"/log.run_*; do
+  [ -f "$l" ] && gzip -9 -c "$l" > "$ref/logs/$(basename "$l").gz"
+done
 for f in "$out"/curve.run_?.dat "$out"/prep.vars "$out"/*.png "$out"/analysis.json "$out"/analysis.txt \
          "$out"/background.log; do
   [ -f "$f" ] && cp "$f" "$ref/"

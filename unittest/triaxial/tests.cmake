@@ -1,9 +1,10 @@
 # The README's demo: preparation + run (c) to 10 % strain at the demo scale,
 # as `tools/setup.sh demo` runs it (about 4 minutes on 2 cores); passes when
 # run (c) reaches 10 % with no grain outside the membrane, no error, no NaN,
-# and the contact history read back at every stage (in.prepare's 'clear' +
-# read_restart, in.run's read_restart: no "Unused restart file peratom fix
-# info" for the pair style's history fix).
+# and every fix's restart data read back at every stage (in.prepare's
+# 'clear' + read_restart, in.run's read_restart): run.sh greps the logs for
+# "Unused restart file" and fails with an ERROR line (checked: without the
+# 'unfix cyl' of in.prepare's stage 3 it fails on the cylinder's history).
 # It runs in a fresh folder of the build tree (OUT), so that neither an
 # earlier demo in examples/triaxial/out-demo (whose finished run would print
 # no PROGRESS line) nor an earlier test changes what is tested.
@@ -11,7 +12,7 @@ membrane_add_lmp_test(triaxial_demo
   COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-demo && OUT=${CMAKE_BINARY_DIR}/triaxial-demo bash ${CMAKE_SOURCE_DIR}/examples/triaxial/run.sh demo ${LMP}"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/triaxial
   PASS_REGEX "PROGRESS run c: strain 0.1000 of 0.10, sigma/sigma0 [0-9.]+, eps_v [-0-9.e]+, outside \\(last window\\) 0,"
-  FAIL_REGEX "ERROR|nan|Lost atoms|fix ID: NEIGH_HISTORY" LABELS "triaxial;demo" TIMEOUT 1500)
+  FAIL_REGEX "ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 1500)
 set_tests_properties(triaxial_demo PROPERTIES PROCESSORS 2)
 
 # The shear-band fitter of tools/triaxial_morphology.py on synthetic grain
@@ -21,3 +22,12 @@ membrane_add_lmp_test(triaxial_morphology
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_morphology.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
   PASS_REGEX "Ran 3 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+
+# tools/triaxial_analysis.py on a synthetic output folder (a curve with
+# repeated headers and a restart, a dump with a plane band; an old-format
+# curve without the sigma/(F0/A) column): start ratio, window means, last
+# 1 %, Mohr-Coulomb angles, linear and log sections (about 3 s).
+membrane_add_lmp_test(triaxial_analysis
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_analysis.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+  PASS_REGEX "Ran 6 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
