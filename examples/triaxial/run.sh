@@ -62,6 +62,6 @@ if grep -l "Unused restart file" "$out"/log.* "$out"/screen.* 2>/dev/null; then
   exit 1
 fi
 t2=$(date +%s)
-$PY "$here/../../tools/triaxial_analysis.py" "$out" --strain 0.10 > "$out/analysis.txt"
+$PY "$here/../../tools/triaxial_analysis.py" "$out" > "$out/analysis.txt"
 echo "wall time: preparation $((t1-t0)) s, runs $((t2-t1)) s, total $(( $(date +%s)-t0 )) s"
 echo "plots: $out/stress.png volumetric.png tilt.png section_*.png; numbers: $out/analysis.json"
