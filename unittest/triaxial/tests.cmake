@@ -31,3 +31,14 @@ membrane_add_lmp_test(triaxial_analysis
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_analysis.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
   PASS_REGEX "Ran 6 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+
+# tools/triaxial_ensemble.py on three synthetic seed folders (curves of a
+# known shape with block-centred noise, repeated headers, a restart that
+# writes steps again, old and new column layouts), plus a folder with runs
+# missing, an incomplete run with a half-written last line and the same
+# folder given three times: tilt effect b - a, re-rise, ensemble mean and
+# sd, peak, window noise, the rate effect in the first 1 % (about 2 s).
+membrane_add_lmp_test(triaxial_ensemble
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_ensemble.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+  PASS_REGEX "Ran 8 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
