@@ -9,7 +9,8 @@ point's sigma/sigma0, the largest sigma/sigma0 below 0.1 % strain (the
 impact stress of a sudden start shows there), and on a grid of 0.05 %
 strain from 0.05 % to the strain reached (curves smoothed over 0.05 %) the
 largest and the rms |c - a|, against the noise of one curve (rms of a
-minus its 0.2 % running mean).  Writes OUTDIR/ramp.json and ramp.png."""
+minus its 0.2 % running mean, from 0.4 % strain on, where the mean rise is
+slow).  Writes OUTDIR/ramp.json and ramp.png."""
 import argparse
 import glob
 import json
@@ -36,7 +37,8 @@ def main():
     a = ap.parse_args()
     res = {}
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    dirs = sorted(glob.glob(os.path.join(a.outdir, "ramp*")),
+    dirs = sorted((d for d in glob.glob(os.path.join(a.outdir, "ramp*"))
+                   if os.path.isdir(d) and re.fullmatch(r"ramp[0-9.e-]+", os.path.basename(d))),
                   key=lambda d: float(re.sub("^ramp", "", os.path.basename(d))))
     for d in dirs:
         if not os.path.isdir(d):
@@ -50,7 +52,10 @@ def main():
         grid = np.arange(0.0005, smax - 0.00025, 0.0005)
         sa, sc = window_mean(ca, grid, 0.0005), window_mean(cc, grid, 0.0005)
         diff = sc - sa
-        noise = float(np.sqrt(np.mean((ca["ratio"] - ta.smoothed(ca, ca["strain"], 0.002)) ** 2)))
+        # noise of one curve where it is smooth on average (0.4 % to the end)
+        late = ca["strain"] >= 0.004
+        noise = float(np.sqrt(np.mean((ca["ratio"][late] -
+                                       ta.smoothed(ca, ca["strain"][late], 0.002)) ** 2)))
         r = {"ramp": ramp, "first_a": float(ca["ratio"][0]), "first_c": float(cc["ratio"][0]),
              "max_below_0.001_a": float(ca["ratio"][ca["strain"] < 0.001].max()),
              "max_below_0.001_c": float(cc["ratio"][cc["strain"] < 0.001].max()),
