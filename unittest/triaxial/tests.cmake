@@ -42,3 +42,11 @@ membrane_add_lmp_test(triaxial_ensemble
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_ensemble.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
   PASS_REGEX "Ran 8 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+
+# tools/triaxial_packing.py (the prepared sample's volume fraction, whole,
+# in the core away from the walls, radial profile) on a simple cubic
+# lattice: pi/6 within the sampling error (about 1 s)
+membrane_add_lmp_test(triaxial_packing
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_packing.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+  PASS_REGEX "Ran 1 test.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
