@@ -201,6 +201,7 @@ int FixMembranePressure::setmask()
   mask |= PRE_NEIGHBOR;
   mask |= POST_FORCE;
   mask |= POST_FORCE_RESPA;
+  mask |= MIN_PRE_NEIGHBOR;
   mask |= MIN_POST_FORCE;
   return mask;
 }
@@ -290,6 +291,13 @@ void FixMembranePressure::setup(int vflag)
 void FixMembranePressure::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 {
   if (ilevel == ilevel_respa) post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMembranePressure::min_pre_neighbor()
+{
+  pre_neighbor();
 }
 
 /* ---------------------------------------------------------------------- */

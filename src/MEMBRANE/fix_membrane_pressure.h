@@ -30,6 +30,7 @@ class FixMembranePressure : public Fix {
   void setup(int) override;
   void setup_pre_neighbor() override;
   void min_setup(int) override;
+  void min_pre_neighbor() override;
   void pre_neighbor() override;
   void post_force(int) override;
   void post_force_respa(int, int, int) override;

@@ -3,6 +3,8 @@
 // middle or a write_data/read_data round trip continues the same run.
 #include "membrane_geometry.h"
 
+#include "neighbor.h"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -207,4 +209,26 @@ TEST(MembraneParallel, ConservativeRestartEqualsContinuous)
       EXPECT_LT(d, 1e-8);     // ... at the O(gs*dt) level only (4e-10 m here)
     }
   }
+}
+
+// minimize re-neighbours (and sorts the atoms) between its force evaluations:
+// the facets must follow (min_pre_neighbor), so the forces of the minimizer's
+// last step are those computed from scratch at the same positions
+TEST(MembraneParallel, MinimizeAcrossReneighboring)
+{
+  make_data();
+  Lmp l(MPI_COMM_WORLD);
+  l.cmd(head(MPI_COMM_WORLD, "membrane 0.5 0.0"));
+  // damped dynamics (fire): it needs no energy that matches the forces
+  l.cmd("atom_modify sort 1 1e-3\nneigh_modify every 1 delay 0 check no\n"
+        "thermo_style custom step pe f_press[5]\ntimestep 1e-5\n"
+        "min_style fire\nminimize 0 0 60 600");
+  EXPECT_GT(l.lmp->neighbor->ncalls, 20);    // it did re-neighbour during the minimization
+  const auto fmin = l.gather("f", 3);
+  l.cmd("run 0");
+  const auto f = l.gather("f", 3);
+  double fmax = 0.0;
+  for (double v : f) fmax = std::max(fmax, std::abs(v));
+  EXPECT_GT(fmax, 0.0);
+  EXPECT_LT(max_abs_diff(fmin, f), 1e-12 * fmax);
 }
