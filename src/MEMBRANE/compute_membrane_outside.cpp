@@ -8,8 +8,9 @@
 
 /* ----------------------------------------------------------------------
    compute membrane/outside: the atoms of a group (the grains) that have
-   left a sample bounded by a membrane around the z axis and two platens:
-   farther from the axis than the farthest membrane node, or with their
+   left a sample bounded by a membrane and two platens: farther from the
+   sample's axis (the vertical line through the lower platen's pivot)
+   than the farthest membrane node, or with their
    centre beyond a platen's plane by more than their radius.  Output: the
    number of them and the nodes' largest axis distance.
    Contributing author: MEMBRANE developers
@@ -75,6 +76,9 @@ void ComputeMembraneOutside::init()
     if (!platen[k])
       error->all(FLERR, "Compute membrane/outside: fix {} is a fix {}, not a fix platen",
                  idplaten[k], f->style);
+    if (!platen[k]->is_plane())
+      error->all(FLERR, "Compute membrane/outside: fix platen {} is a zcylinder, not a platen",
+                 idplaten[k]);
   }
   if (group->count(inodes) == 0)
     error->all(FLERR, "Compute membrane/outside: node group {} has no atoms", group->names[inodes]);
@@ -91,25 +95,30 @@ void ComputeMembraneOutside::compute_vector()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  double rmax = 0.0;
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & nodebit) rmax = std::max(rmax, sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]));
-  double rmax_all = 0.0;
-  MPI_Allreduce(&rmax, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
-
-  // each platen's plane: a point on it and the outward unit normal
+  // each platen's plane: a point on it (the pivot) and the outward unit
+  // normal; the axis is the vertical through the lower platen's pivot
   double p[2][3], u[2][3];
   for (int k = 0; k < 2; k++) {
     double n[3];
     platen[k]->plane(p[k], n);
     for (int d = 0; d < 3; d++) u[k][d] = -n[d];
   }
+  const double ax = p[0][0], ay = p[0][1];
+  auto axis_distance = [ax, ay](const double *xi) {
+    return sqrt((xi[0] - ax) * (xi[0] - ax) + (xi[1] - ay) * (xi[1] - ay));
+  };
+
+  double rmax = 0.0;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & nodebit) rmax = std::max(rmax, axis_distance(x[i]));
+  double rmax_all = 0.0;
+  MPI_Allreduce(&rmax, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
 
   double count = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double *xi = x[i];
-    bool out = sqrt(xi[0] * xi[0] + xi[1] * xi[1]) > rmax_all;
+    bool out = axis_distance(xi) > rmax_all;
     for (int k = 0; k < 2; k++)
       out = out ||
           u[k][0] * (xi[0] - p[k][0]) + u[k][1] * (xi[1] - p[k][1]) + u[k][2] * (xi[2] - p[k][2]) >

@@ -31,6 +31,11 @@ foreach(_np 1 2)
     COMMAND ${MPIEXEC_BIN} -n ${_np} ${LMP} -var pdir ${CMAKE_SOURCE_DIR}/potentials -in in.outside_test -log none -echo none
     WORKING_DIRECTORY ${_guard_dir}
     PASS_REGEX "OUTSIDE_TEST count 3 rmax 0.0035" FAIL_REGEX "ERROR" LABELS stability TIMEOUT 120)
+  # the same scene moved sideways: the axis is the lower platen's pivot
+  membrane_add_lmp_test(stability_outside_offaxis_np${_np}
+    COMMAND ${MPIEXEC_BIN} -n ${_np} ${LMP} -var pdir ${CMAKE_SOURCE_DIR}/potentials -var x0 2.5e-3 -var y0 -1.5e-3 -in in.outside_test -log none -echo none
+    WORKING_DIRECTORY ${_guard_dir}
+    PASS_REGEX "OUTSIDE_TEST count 3 rmax 0.0035" FAIL_REGEX "ERROR" LABELS stability TIMEOUT 120)
 endforeach()
 foreach(_case nofix notplaten nogroup emptygroup)
   set(_msg_nofix "platen fix ID nosuchfix does not exist")
