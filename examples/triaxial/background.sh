@@ -9,7 +9,8 @@
 # AFTER_PID (wait until that process has ended before starting: to chain
 # onto a preparation already running), LMP_VARS (-var options for in.run,
 # default "-var dt 3e-6 -var tshare 3" as run.sh; e.g. add "-var energy yes"),
-# OUT (output folder, default out-<scale>), SEED (the grains' placement).
+# OUT (output folder, default out-<scale>), SEED (the grains' placement),
+# PREP_VARS (-var options for in.prepare, e.g. "-var v_switch 1e-3").
 # Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
 # in.run, the files they include (in.seal, in.tshare, in.guard, scale.<scale>) and the
 # parameter file, frozen at the launch (LAMMPS rereads its input file at every
@@ -48,7 +49,7 @@ say "launch $launch: pid $$, lmp $lmp, NP $NP, nice $NICE, runs $runs to $strain
 if [ ! -f "$out/prep.restart" ]; then
   say "preparation: log.prepare.$launch"
   (cd "$frozen" && nice -n "$NICE" mpirun -np "$NP" "$lmp" -var scale "$scale" -var out "$out" \
-      -var pdir "$frozen" -in in.prepare -log "$out/log.prepare.$launch" > "$out/screen.prepare.$launch" 2>&1) \
+      -var pdir "$frozen" ${PREP_VARS:-} -in in.prepare -log "$out/log.prepare.$launch" > "$out/screen.prepare.$launch" 2>&1) \
       || { say "preparation FAILED (rc $?)"; exit 1; }
   grep '^PREP' "$out/log.prepare.$launch" >> "$out/background.log" || true
 fi
