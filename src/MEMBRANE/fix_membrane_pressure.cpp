@@ -348,6 +348,18 @@ void FixMembranePressure::check_facets()
     error->all(FLERR,
                "Fix membrane/pressure {}: {} degenerate facets (zero area or a repeated node)", id,
                allbad);
+
+  // orientation: the enclosed volume of facets listed counter-clockwise seen
+  // from outside is positive; inward facets give V < 0 and the pressure would
+  // pull the membrane outward (a flat sheet has V = 0 and is accepted)
+  accumulate();
+  const double vol = global[5], area = global[3];
+  if (vol < -1.0e-10 * area * sqrt(area))
+    error->all(FLERR,
+               "Fix membrane/pressure {}: the facets are oriented inward (enclosed volume {:.6g} < "
+               "0): list each facet's atoms counter-clockwise seen from outside the sample, e.g. "
+               "swap the last two atom IDs of every line of the Facets section",
+               id, vol);
   checked = 1;
 }
 

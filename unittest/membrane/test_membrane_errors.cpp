@@ -191,3 +191,28 @@ TEST(MembraneErrors, BadKeywordAndCaps)
   expect_error(l, {"fix press all membrane/pressure 500.0 caps 1.0 0.0"},
                "caps: zlo 1 must be below zhi 0");
 }
+
+// a closed tetrahedron: counter-clockwise facets seen from outside run; the
+// same facets listed inward (the last two atoms swapped) are an ERROR
+TEST(MembraneErrors, InwardFacets)
+{
+  const double a = 1e-3;
+  Mesh m;
+  m.x = {{0, 0, 0}, {a, 0, 0}, {0, a, 0}, {0, 0, a}};
+  m.bonds = {{1, 2}, {1, 3}, {1, 4}, {2, 3}, {2, 4}, {3, 4}};
+  m.facets = {{1, 3, 2}, {1, 2, 4}, {1, 4, 3}, {2, 3, 4}};
+  write_data(path("tet-out.data"), m, DBOX);
+  for (auto &t : m.facets) std::swap(t[1], t[2]);
+  write_data(path("tet-in.data"), m, DBOX);
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("tet-out.data"), "500.0"));
+    l.cmd("thermo_style custom step f_press[5]\nrun 0");
+    EXPECT_NEAR(l.var("f_press[5]"), a * a * a / 6, 1e-14 * a * a * a);
+  }
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(BOX, path("tet-in.data"), "500.0"));
+  expect_error(l, {"run 0"},
+               "Fix membrane/pressure press: the facets are oriented inward \\(enclosed volume "
+               "-1.66667e-10 < 0\\)");
+}
