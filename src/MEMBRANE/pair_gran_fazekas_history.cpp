@@ -53,6 +53,9 @@ PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
 {
   size_history = MembraneContact::NHISTORY;
   single_extra = 6;
+  // write_data writes the coefficients (pair ii: per type; pair ij: all
+  // pairs, which this law needs when there are cross types: no mixing rule)
+  writedata = 1;
   // compute pair gran/fazekas/history: the energy dissipated so far
   nextra = 1;
   pvector = new double[nextra];
@@ -364,11 +367,13 @@ void PairGranFazekasHistory::read_restart(FILE *fp)
     }
 }
 
+// write_data's default 'pair ii': the per-type coefficients at full
+// precision (LAMMPS warns there that cross-type pairs need 'pair ij')
 void PairGranFazekasHistory::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     const Coeffs &c = params[i][i];
-    fprintf(fp, "%d %g %g %g %g %g\n", i, c.kn, c.gn, c.kt, c.gt, c.mu);
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g\n", i, c.kn, c.gn, c.kt, c.gt, c.mu);
   }
 }
 

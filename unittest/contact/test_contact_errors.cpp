@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 using membrane_testing::Lmp;
 
@@ -97,4 +102,58 @@ TEST(ContactErrors, SubModels)
                "tangential model fazekas/shared: N must be >= 1");
   expect_error(p, "pair_coeff * * hertz 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5",
                "damping model fazekas requires normal model fazekas, not hertz");
+}
+
+// write_data writes the coefficients (it wrote none before): the per-type
+// ones at full precision (pair ii, with LAMMPS's warning that the cross
+// types need 'pair ij'), all of them with pair ij; both read back
+static std::vector<double> coeffs_of(const std::string &file, const std::string &ij)
+{
+  std::ifstream in(file);
+  std::string line;
+  bool section = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("PairIJ Coeffs", 0) == 0) section = true;
+    if (section && line.rfind(ij + " ", 0) == 0) {
+      std::istringstream words(line.substr(ij.size()));
+      std::vector<double> v;
+      double x;
+      while (words >> x) v.push_back(x);
+      return v;
+    }
+  }
+  return {};
+}
+
+TEST(ContactErrors, WriteDataKeepsTheCoefficients)
+{
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string ii = dir + "/fazekas-ii.data", ij = dir + "/fazekas-ij.data";
+  const std::string log = dir + "/fazekas-wd.log";
+  const std::vector<double> c11 = {1234567.891, 1.0000001, 10000.0003, 0.98765432, 0.5};
+  const std::vector<double> c12 = {3e6, 3, 3e4, 3, 0.75};
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(std::string(BASE) + "comm_modify vel yes\nset type 1 diameter 1e-3 density 7500\n"
+                              "pair_style gran/fazekas/history\n"
+                              "pair_coeff 1 1 1234567.891 1.0000001 10000.0003 0.98765432 0.5\n"
+                              "pair_coeff 2 2 2e6 2 2e4 2 0.25\npair_coeff 1 2 3e6 3 3e4 3 0.75\n"
+                              "log " + log + "\nwrite_data " + ii + "\nwrite_data " + ij +
+          " pair ij\nlog none");
+  }
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // LAMMPS's warning for a pair style whose cross types are not mixed
+  EXPECT_NE(text.find("Use write_data with 'pair ij' option"), std::string::npos) << text;
+  const std::string again = dir + "/fazekas-again.data";
+  for (const auto &file : {ii, ij}) {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd("units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
+          "pair_style gran/fazekas/history\n"
+          "read_data " + file);
+    if (file == ii) l.cmd("pair_coeff 1 2 3e6 3 3e4 3 0.75");    // not in a pair ii file
+    l.cmd("run 0\nwrite_data " + again + " pair ij");
+    EXPECT_EQ(coeffs_of(again, "1 1"), c11) << file;    // every digit
+    EXPECT_EQ(coeffs_of(again, "1 2"), c12) << file;
+  }
 }
