@@ -124,34 +124,31 @@ SCALES = (0.25, 0.5, 1.0)
 H_PAPER = 0.046
 
 
-def read_vars(path):
+def read_variables(path, style):
+    """the numeric 'variable NAME <style> VALUE' lines of a LAMMPS input"""
     out = {}
     if not os.path.exists(path):
         return out
     with open(path) as f:
         lines = f.readlines()
     for line in lines:
-        m = re.match(r"\s*variable\s+(\S+)\s+equal\s+(\S+)", line)
-        if m:
-            out[m.group(1)] = float(m.group(2))
-    return out
-
-
-def read_params(path=PARAMS):
-    """the numeric 'variable NAME index VALUE' lines of the parameter file"""
-    out = {}
-    if not os.path.exists(path):
-        return out
-    with open(path) as f:
-        lines = f.readlines()
-    for line in lines:
-        m = re.match(r"\s*variable\s+(\S+)\s+index\s+(\S+)", line)
+        m = re.match(r"\s*variable\s+(\S+)\s+" + style + r"\s+(\S+)", line)
         if m:
             try:
                 out[m.group(1)] = float(m.group(2))
             except ValueError:
                 pass
     return out
+
+
+def read_vars(path):
+    """prep.vars: the 'variable NAME equal VALUE' lines in.prepare writes"""
+    return read_variables(path, "equal")
+
+
+def read_params(path=PARAMS):
+    """the numeric 'variable NAME index VALUE' lines of the parameter file"""
+    return read_variables(path, "index")
 
 
 def read_curve(path):

@@ -572,18 +572,18 @@ def summary(res):
         L.append(f"warning: {w}")
     L.append(f"ensemble (>= 2 seeds): {', '.join(res['ensemble']) or 'none'}; "
              f"window width {res['width']}")
+    def windows(e):
+        for key in ("ratio", "epsv"):
+            for w in e[key]["windows"]:
+                tag = " (largest reached)" if w["largest_reached"] else ""
+                L.append(f"  {key:5s} at {w['eps']:.4f}{tag}: {fmt(w)}")
+
     for P, e in res["tilt_effect"].items():
         L.append(f"tilt effect {P[1]} - {P[0]} (paired per seed):")
-        for key in ("ratio", "epsv"):
-            for w in e[key]["windows"]:
-                tag = " (largest reached)" if w["largest_reached"] else ""
-                L.append(f"  {key:5s} at {w['eps']:.4f}{tag}: {fmt(w)}")
+        windows(e)
     for P, e in res["rate_effect"].items():
         L.append(f"rate effect {P[0]} - {P[1]}:")
-        for key in ("ratio", "epsv"):
-            for w in e[key]["windows"]:
-                tag = " (largest reached)" if w["largest_reached"] else ""
-                L.append(f"  {key:5s} at {w['eps']:.4f}{tag}: {fmt(w)}")
+        windows(e)
         st = e.get("start")
         if st:
             for lab, v in st["per_seed"].items():

@@ -21,9 +21,12 @@ time) for the grains the region's boundary cuts."""
 import argparse
 import json
 import os
-import re
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from triaxial_analysis import read_vars  # noqa: E402
 
 
 def read_data(path):
@@ -39,15 +42,6 @@ def read_data(path):
         v = l.split()
         rows.append([float(v[1]), float(v[2]), float(v[3]), float(v[4]), float(v[5])])
     return np.array(rows)   # type x y z diameter
-
-
-def read_vars(path):
-    out = {}
-    for line in open(path):
-        m = re.match(r"\s*variable\s+(\S+)\s+equal\s+(\S+)", line)
-        if m:
-            out[m.group(1)] = float(m.group(2))
-    return out
 
 
 def main():
