@@ -24,6 +24,18 @@ using namespace Granular_NS;
 
 /* ---------------------------------------------------------------------- */
 
+// pair granular mixes the coefficients of cross types that pair_coeff did not
+// set; the fazekas law has no mixing rule (as pair gran/fazekas/history,
+// which refuses them too), so unset cross types are an error
+static void refuse_mixing(LAMMPS *lmp, const std::string &model)
+{
+  lmp->error->all(FLERR,
+                  "Pair granular with the {} model: coefficients for a pair of atom types not "
+                  "set with pair_coeff (the fazekas law has no mixing rule): set every i j pair "
+                  "explicitly",
+                  model);
+}
+
 GranSubModNormalFazekas::GranSubModNormalFazekas(GranularModel *gm, LAMMPS *lmp) :
     GranSubModNormal(gm, lmp), k(0.0)
 {
@@ -67,6 +79,20 @@ double GranSubModDampingFazekas::calculate_forces()
   damp_prefactor = damp * sqrt(gm->delta);
   const double fn = MembraneContact::normal_force(normal->get_k(), damp, gm->delta, gm->vnnr);
   return fn - gm->Fnormal;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModNormalFazekas::mix_coeffs(double *, double *)
+{
+  refuse_mixing(lmp, "normal " + name);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void GranSubModTangentialFazekas::mix_coeffs(double *, double *)
+{
+  refuse_mixing(lmp, "tangential " + name);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -31,6 +31,7 @@ namespace Granular_NS {
    public:
     GranSubModNormalFazekas(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+    void mix_coeffs(double *, double *) override;
     double calculate_forces() override;
     double get_k() const { return k; }
 
@@ -55,6 +56,7 @@ namespace Granular_NS {
     GranSubModTangentialFazekas(class GranularModel *, class LAMMPS *);
     void init() override;
     void coeffs_to_local() override;
+    void mix_coeffs(double *, double *) override;
     void calculate_forces() override;
 
    protected:

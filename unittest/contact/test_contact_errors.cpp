@@ -102,6 +102,21 @@ TEST(ContactErrors, SubModels)
                "tangential model fazekas/shared: N must be >= 1");
   expect_error(p, "pair_coeff * * hertz 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5",
                "damping model fazekas requires normal model fazekas, not hertz");
+  // cross types not set: refused, as pair gran/fazekas/history does (it mixed them before)
+  const std::string two = std::string(BASE) + "comm_modify vel yes\nset type 1 diameter 1e-3\n" +
+      "pair_style granular\n" +
+      "pair_coeff 1 1 fazekas 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5\n" +
+      "pair_coeff 2 2 fazekas 2e6 1 damping fazekas tangential fazekas 2e4 1 0.5\n";
+  expect_error(two, "run 0",
+               "Pair granular with the normal fazekas model: coefficients for a pair of atom "
+               "types not set");
+  expect_error(std::string(BASE) + "comm_modify vel yes\nset type 1 diameter 1e-3\n" +
+                   "pair_style granular\n" +
+                   "pair_coeff 1 1 hooke 1e3 0 damping velocity tangential fazekas 1e4 1 0.5\n" +
+                   "pair_coeff 2 2 hooke 1e3 0 damping velocity tangential fazekas 2e4 1 0.5\n",
+               "run 0", "Pair granular with the tangential fazekas model");
+  Lmp ok(MPI_COMM_SELF);
+  ok.cmd(two + "pair_coeff 1 2 fazekas 1e6 1 damping fazekas tangential fazekas 1e4 1 0.5\nrun 0");
 }
 
 // write_data writes the coefficients (it wrote none before): the per-type
