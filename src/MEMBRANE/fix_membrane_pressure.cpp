@@ -351,7 +351,9 @@ void FixMembranePressure::check_facets()
 
   // orientation: the enclosed volume of facets listed counter-clockwise seen
   // from outside is positive; inward facets give V < 0 and the pressure would
-  // pull the membrane outward (a flat sheet has V = 0 and is accepted)
+  // pull the membrane outward (a flat sheet has V = 0 and is accepted); the
+  // pressure and the cap planes are set first, accumulate() uses them
+  evaluate_variables();
   accumulate();
   const double vol = global[5], area = global[3];
   if (vol < -1.0e-10 * area * sqrt(area))
