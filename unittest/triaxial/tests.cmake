@@ -15,38 +15,35 @@ membrane_add_lmp_test(triaxial_demo
   FAIL_REGEX "ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 1500)
 set_tests_properties(triaxial_demo PROPERTIES PROCESSORS 2)
 
-# The shear-band fitter of tools/triaxial_morphology.py on synthetic grain
-# sets (a plane band, a pair of coaxial cones, no band): model, inclination,
-# thickness, axisymmetry index (about 10 s).
-membrane_add_lmp_test(triaxial_morphology
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_morphology.py
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
-  PASS_REGEX "Ran 3 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
-
-# tools/triaxial_analysis.py on a synthetic output folder (a curve with
-# repeated headers and a restart, a dump with a plane band; an old-format
-# curve without the sigma/(F0/A) column): start ratio, window means, last
-# 1 %, Mohr-Coulomb angles, linear and log sections (about 3 s).
-membrane_add_lmp_test(triaxial_analysis
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_analysis.py
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
-  PASS_REGEX "Ran 6 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
-
-# tools/triaxial_ensemble.py on three synthetic seed folders (curves of a
-# known shape with block-centred noise, repeated headers, a restart that
-# writes steps again, old and new column layouts), plus a folder with runs
-# missing, an incomplete run with a half-written last line and the same
-# folder given three times: tilt effect b - a, re-rise, ensemble mean and
-# sd, peak, window noise, the rate effect in the first 1 % (about 2 s).
-membrane_add_lmp_test(triaxial_ensemble
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_ensemble.py
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
-  PASS_REGEX "Ran 8 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
-
-# tools/triaxial_packing.py (the prepared sample's volume fraction, whole,
-# in the core away from the walls, radial profile) on a simple cubic
-# lattice: pi/6 within the sampling error (about 1 s)
-membrane_add_lmp_test(triaxial_packing
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_packing.py
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
-  PASS_REGEX "Ran 1 test.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+# The tools' unit tests (stdlib unittest, a few seconds each), name and
+# number of tests:
+#   morphology  the shear-band fitter of tools/triaxial_morphology.py on
+#               synthetic grain sets (a plane band, a pair of coaxial cones,
+#               no band): model, inclination, thickness, axisymmetry index
+#   analysis    tools/triaxial_analysis.py on a synthetic output folder (a
+#               curve with repeated headers and a restart, a dump with a plane
+#               band; an old-format curve without sigma/(F0/A)): start ratio,
+#               window means, last 1 %, Mohr-Coulomb angles, linear and log
+#               sections
+#   ensemble    tools/triaxial_ensemble.py on three synthetic seed folders
+#               (known shapes with block-centred noise, repeated headers, a
+#               restart that writes steps again, both column layouts), a
+#               folder with runs missing, a half-written last line, the same
+#               folder three times: tilt effect, re-rise, ensemble mean and
+#               sd, peak, window noise, the rate effect in the first 1 %
+#   packing     tools/triaxial_packing.py on a simple cubic lattice: pi/6
+#               within the sampling error
+foreach(_t morphology:3 analysis:6 ensemble:8 packing:1)
+  string(REPLACE ":" ";" _tn ${_t})
+  list(GET _tn 0 _name)
+  list(GET _tn 1 _n)
+  if(_n EQUAL 1)
+    set(_ran "Ran 1 test.*OK")
+  else()
+    set(_ran "Ran ${_n} tests.*OK")
+  endif()
+  membrane_add_lmp_test(triaxial_${_name}
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_${_name}.py
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+    PASS_REGEX "${_ran}" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+endforeach()
