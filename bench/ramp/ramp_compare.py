@@ -27,10 +27,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../
 import triaxial_analysis as ta  # noqa: E402
 
 
-def window_mean(c, grid, width):
-    return ta.smoothed(c, grid, width)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("outdir")
@@ -50,7 +46,7 @@ def main():
             continue
         smax = min(ca["strain"].max(), cc["strain"].max())
         grid = np.arange(0.0005, smax - 0.00025, 0.0005)
-        sa, sc = window_mean(ca, grid, 0.0005), window_mean(cc, grid, 0.0005)
+        sa, sc = ta.smoothed(ca, grid, 0.0005), ta.smoothed(cc, grid, 0.0005)
         diff = sc - sa
         # noise of one curve where it is smooth on average (0.4 % to the end)
         late = ca["strain"] >= 0.004
