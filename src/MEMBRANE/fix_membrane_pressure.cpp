@@ -51,9 +51,12 @@
 #include "error.h"
 #include "fix_platen.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "respa.h"
 #include "tokenizer.h"
 #include "update.h"
@@ -114,8 +117,10 @@ FixMembranePressure::FixMembranePressure(LAMMPS *lmp, int narg, char **arg) :
         capid[0] = utils::strdup(arg[iarg + 2]);
         capid[1] = utils::strdup(arg[iarg + 3]);
         if (strcmp(capid[0], capid[1]) == 0)
-          error->all(FLERR, "Fix membrane/pressure caps platen: two different platens needed, not {} twice",
-                     capid[0]);
+          error->all(
+              FLERR,
+              "Fix membrane/pressure caps platen: two different platens needed, not {} twice",
+              capid[0]);
         capflag = CAPS_PLATEN;
         iarg += 4;
       } else {
@@ -210,6 +215,7 @@ int FixMembranePressure::setmask()
 
 void FixMembranePressure::init()
 {
+  count_facets();
   if (nfacets == 0)
     error->all(FLERR,
                "Fix membrane/pressure {} has no facets (pressure fix without its topology): read "
@@ -218,18 +224,7 @@ void FixMembranePressure::init()
                "atoms between processors (they discard a restart's per-atom data of fixes not "
                "yet defined)",
                id, id);
-
-  // every facet must be stored with the atom that is its first node
-
-  bigint mine = 0, all = 0;
-  tagint *tag = atom->tag;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < num_facet[i]; m++)
-      if (facet_atom1[i][m] == tag[i]) mine++;
-  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (all != nfacets)
-    error->all(FLERR, "Fix membrane/pressure {}: {} facets expected but {} found with their atoms",
-               id, nfacets, all);
+  check_node_exclusion();
 
   auto check_var = [&](const char *str, int &ivar, const char *what) {
     if (!str) return;
@@ -262,6 +257,86 @@ void FixMembranePressure::init()
     ilevel_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels - 1;
     if (respa_level >= 0) ilevel_respa = MIN(respa_level, ilevel_respa);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the facets are counted anew at every init: delete_atoms and read_data add
+   change them.  Each facet is stored with each of its three nodes, so the
+   copies are three times the facets counted at their first node; anything
+   else means that some, not all, nodes of a facet were deleted, or that the
+   per-atom facets were discarded for some atoms
+------------------------------------------------------------------------- */
+
+void FixMembranePressure::count_facets()
+{
+  const tagint *tag = atom->tag;
+  bigint mine[2] = {0, 0}, all[2] = {0, 0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    mine[0] += num_facet[i];
+    for (int m = 0; m < num_facet[i]; m++)
+      if (facet_atom1[i][m] == tag[i]) mine[1]++;
+  }
+  MPI_Allreduce(mine, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all[0] != 3 * all[1])
+    error->all(FLERR,
+               "Fix membrane/pressure {}: {} facets but {} stored copies instead of 3 per "
+               "facet: some nodes of a facet were deleted (delete_atoms must remove whole "
+               "membranes), or the facets of some atoms were lost before the fix was defined",
+               id, all[1], all[0]);
+  nfacets = all[1];
+}
+
+/* ----------------------------------------------------------------------
+   membrane nodes overlap their lattice neighbours (second neighbours at
+   sqrt(3) a < d_node): a pair style whose contacts follow the atoms' radii
+   (the granular styles, finitecutflag) would compute node-node contacts
+   that blow the membrane apart.  Every pair of node types (the types of
+   atoms that carry facets) must then be excluded from the neighbour lists
+   by type, or by a group exclusion whose two groups hold every node
+------------------------------------------------------------------------- */
+
+void FixMembranePressure::check_node_exclusion()
+{
+  Pair *pair = force->pair;
+  if (!pair || !pair->finitecutflag) return;
+
+  const int ntypes = atom->ntypes;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  std::vector<int> mine(ntypes + 1, 0), all(ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (num_facet[i] > 0) mine[type[i]] = 1;
+  MPI_Allreduce(mine.data(), all.data(), ntypes + 1, MPI_INT, MPI_MAX, world);
+
+  // a group exclusion covers the nodes when both its groups hold all of them
+  // (its group bits: Neighbor::init() fills ex1_bit only after the fixes' init)
+  int gx = 0;
+  for (int k = 0; k < neighbor->nex_group && !gx; k++) {
+    const int bit1 = group->bitmask[neighbor->ex1_group[k]];
+    const int bit2 = group->bitmask[neighbor->ex2_group[k]];
+    int miss = 0, anymiss = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (num_facet[i] > 0 && !((mask[i] & bit1) && (mask[i] & bit2))) miss = 1;
+    MPI_Allreduce(&miss, &anymiss, 1, MPI_INT, MPI_MAX, world);
+    if (!anymiss) gx = 1;
+  }
+  if (gx) return;
+
+  for (int t1 = 1; t1 <= ntypes; t1++)
+    for (int t2 = t1; t2 <= ntypes; t2++) {
+      if (!all[t1] || !all[t2]) continue;
+      bool excluded = false;
+      for (int k = 0; k < neighbor->nex_type; k++)
+        if ((neighbor->ex1_type[k] == t1 && neighbor->ex2_type[k] == t2) ||
+            (neighbor->ex1_type[k] == t2 && neighbor->ex2_type[k] == t1))
+          excluded = true;
+      if (!excluded)
+        error->all(FLERR,
+                   "Fix membrane/pressure {}: pair style {} would compute contacts between "
+                   "membrane nodes of types {} and {}, which overlap their lattice neighbours; "
+                   "exclude them: 'neigh_modify exclude type {} {}'",
+                   id, force->pair_style, t1, t2, t1, t2);
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -382,6 +457,9 @@ void FixMembranePressure::pre_neighbor()
   }
 
   const int nlocal = atom->nlocal;
+  // the slots past the local atoms (ghosts, free slots, the scratch slot of
+  // atom sorting) hold no facets: an atom created there later starts with none
+  for (int i = nlocal; i < nmax_previous; i++) num_facet[i] = 0;
   nfacetlist = 0;
   auto safe_map = [&](tagint t) {
     return ((t > 0) && (t <= atom->map_tag_max)) ? atom->map(t) : -1;
@@ -873,7 +951,12 @@ void FixMembranePressure::grow_arrays(int nmax)
 
 /* ---------------------------------------------------------------------- */
 
-void FixMembranePressure::copy_arrays(int i, int j, int /*delflag*/)
+// delflag: slot i is vacated (delete_atoms, an atom leaving the proc): it
+// must hold no facets for the atom that read_data or create_atoms may put
+// there later (read_data calls set_arrays() only after the fix's own
+// section, so create_attribute cannot reset the new atoms' facets)
+
+void FixMembranePressure::copy_arrays(int i, int j, int delflag)
 {
   num_facet[j] = num_facet[i];
   for (int m = 0; m < num_facet[j]; m++) {
@@ -881,13 +964,7 @@ void FixMembranePressure::copy_arrays(int i, int j, int /*delflag*/)
     facet_atom2[j][m] = facet_atom2[i][m];
     facet_atom3[j][m] = facet_atom3[i][m];
   }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixMembranePressure::set_arrays(int i)
-{
-  num_facet[i] = 0;
+  if (delflag && i != j) num_facet[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */

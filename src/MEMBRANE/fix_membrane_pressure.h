@@ -56,7 +56,6 @@ class FixMembranePressure : public Fix {
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
-  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
 
@@ -104,6 +103,8 @@ class FixMembranePressure : public Fix {
   void evaluate_variables();
   void accumulate();
   void check_facets();
+  void count_facets();
+  void check_node_exclusion();
 };
 
 }    // namespace LAMMPS_NS

@@ -216,3 +216,54 @@ TEST(MembraneErrors, InwardFacets)
                "Fix membrane/pressure press: the facets are oriented inward \\(enclosed volume "
                "-1.66667e-10 < 0\\)");
 }
+
+// delete_atoms of some, not all, nodes of a facet leaves facets that name
+// missing atoms: an ERROR at the next run that says so
+TEST(MembraneErrors, DeletedNodeOfAFacet)
+{
+  Mesh m = triangle();
+  write_data(path("err-delete.data"), m, DBOX);
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene(BOX, path("err-delete.data"), "500.0"));
+  l.cmd("run 0 post no");
+  expect_error(l, {"group one id 2", "delete_atoms group one bond yes", "run 0 post no"},
+               "Fix membrane/pressure press: 1 facets but 2 stored copies instead of 3 per facet: "
+               "some nodes of a facet were deleted");
+}
+
+// a pair style that computes node-node contacts needs their exclusion; with
+// it, or with pair_style zero, the run goes on
+TEST(MembraneErrors, NodeNodeContactsNotExcluded)
+{
+  Mesh m = triangle();
+  write_data(path("err-exclude.data"), m, DBOX);
+  const std::string pair = "pair_style gran/fazekas/history\npair_coeff * * 1e6 1.0 1e4 1.0 0.5";
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
+    l.cmd(pair);
+    expect_error(l, {"run 0 post no"},
+                 "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
+                 "contacts between membrane nodes of types 1 and 1, which overlap their lattice "
+                 "neighbours; exclude them: 'neigh_modify exclude type 1 1'");
+  }
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
+    l.cmd(pair + "\nneigh_modify exclude type 1 1\nrun 0 post no");
+  }
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
+    l.cmd(pair + "\ngroup nodes type 1\nneigh_modify exclude group nodes nodes\nrun 0 post no");
+  }
+  {
+    // a group exclusion that leaves one node out does not cover the nodes
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
+    l.cmd(pair + "\ngroup some id 1 2\nneigh_modify exclude group some some");
+    expect_error(l, {"run 0 post no"},
+                 "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
+                 "contacts between membrane nodes of types 1 and 1");
+  }
+}

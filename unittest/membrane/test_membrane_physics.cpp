@@ -517,8 +517,8 @@ TEST(FixMembranePressure, CappedFluxOfAPrismCutByTiltedPlanes)
     nrm[1][0] = cs.ax_hi / nhi, nrm[1][1] = cs.ay_hi / nhi, nrm[1][2] = -1 / nhi;
     double vol = 0.0;
     for (const auto &t : m.facets)
-      vol += LAMMPS_NS::FixMembranePressure::capped_flux(
-          m.x[t[0] - 1].data(), m.x[t[1] - 1].data(), m.x[t[2] - 1].data(), pt, nrm, true);
+      vol += LAMMPS_NS::FixMembranePressure::capped_flux(m.x[t[0] - 1].data(), m.x[t[1] - 1].data(),
+                                                         m.x[t[2] - 1].data(), pt, nrm, true);
     const double expect = AM * (cs.hhi - cs.hlo);
     EXPECT_NEAR(vol, expect, 1e-13 * expect) << "tilts " << cs.ax_hi << " " << cs.ay_hi;
   }
@@ -546,12 +546,19 @@ TEST(FixMembranePressure, CapsFollowTheTiltedPlaten)
                 " caps platen bot top"));
     const int n = M * L;
     l.cmd("create_atoms 1 single 1.8e-3 0.6e-3 4.1e-3 units box\n"
-          "group grain id " + std::to_string(n + 1) + "\n"
+          "group grain id " +
+          std::to_string(n + 1) +
+          "\n"
           "set group grain diameter 1e-3 density 7500\n"
-          "variable ztop equal " + num(ztop) + "\n"
-          "fix bot grain platen lo 0.0 granular " + law + "\n"
+          "variable ztop equal " +
+          num(ztop) +
+          "\n"
+          "fix bot grain platen lo 0.0 granular " +
+          law +
+          "\n"
           "fix top grain platen hi ${ztop} center 0 0 mass 1e-4 inertia 1e-9 mode velocity 0.0 "
-          "tilt free granular " + law);
+          "tilt free granular " +
+          law);
     if (sealed) {
       l.cmd("variable istop atom id>" + std::to_string(n - M) + "&&id<=" + std::to_string(n) +
             "\ngroup ring variable istop\nfix_modify top seal ring");
@@ -587,4 +594,48 @@ TEST(FixMembranePressure, CapsFollowTheTiltedPlaten)
     else
       EXPECT_NEAR(vh, expect, 1e-12 * expect);    // the cut prism: the same volume
   }
+}
+
+// delete_atoms of a whole membrane and read_data add of another: the facets
+// are counted anew and a slot vacated by a deleted atom is cleared, so the
+// volume is that of the membranes present; a reused atom slot carried the
+// deleted atom's facet count before (set_arrays was never called)
+TEST(FixMembranePressure, DeleteAndReadMembranes)
+{
+  const double a = 1e-3, b = 0.8e-3, c = 0.9e-3;
+  write_data(path("octa-a.data"), octahedron(a, 0.0), {-2e-3, 2e-3, -2e-3, 2e-3, -2e-3, 2e-3});
+  write_data(path("octa-b.data"), octahedron(b, 0.0), {-2e-3, 2e-3, -2e-3, 2e-3, -2e-3, 2e-3});
+  write_data(path("octa-c.data"), octahedron(c, 0.0), {-2e-3, 2e-3, -2e-3, 2e-3, -2e-3, 2e-3});
+  auto vol = [](double s) {
+    return 4.0 / 3.0 * s * s * s;
+  };
+  auto area = [](double s) {
+    return 4.0 * sqrt(3.0) * s * s;
+  };
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene("-6e-3 6e-3 -3e-3 3e-3 -3e-3 3e-3", path("octa-a.data"), "500.0", "zero 0"));
+  l.cmd("read_data " + path("octa-b.data") + " add append shift 3e-3 0 0 fix press facets Facets");
+  l.cmd("thermo_style custom step f_press[4] f_press[5]\nrun 0 post no");
+  EXPECT_NEAR(l.var("f_press[5]"), vol(a) + vol(b), 1e-13 * vol(a));
+  l.cmd("group octa_a id 1:6\ndelete_atoms group octa_a bond yes\nrun 0 post no");
+  EXPECT_NEAR(l.var("f_press[5]"), vol(b), 1e-13 * vol(a));
+  EXPECT_NEAR(l.var("f_press[4]"), area(b), 1e-13 * area(a));
+  l.cmd("read_data " + path("octa-c.data") + " add append shift -3e-3 0 0 fix press facets Facets");
+  l.cmd("run 0 post no");
+  EXPECT_NEAR(l.var("f_press[5]"), vol(b) + vol(c), 1e-13 * vol(a));
+  EXPECT_NEAR(l.var("f_press[4]"), area(b) + area(c), 1e-13 * area(a));
+  // forces: each closed surface's resultant vanishes, and every node is pushed inwards
+  l.cmd("group octa_b id 7:12\ngroup octa_c id 13:18\n"
+        "variable cx atom ternary(id<=12,3e-3,-3e-3)\n"
+        "variable fr atom fx*(x-v_cx)+fy*y+fz*z\n"
+        "compute fb octa_b reduce sum fx fy fz\ncompute fc octa_c reduce sum fx fy fz\n"
+        "compute frmax all reduce max v_fr\ncompute frmin all reduce min v_fr\n"
+        "thermo_style custom step c_fb[*] c_fc[*] c_frmax c_frmin\nrun 0 post no");
+  const double scale = 500.0 * a * a;
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_NEAR(l.var("c_fb[" + std::to_string(k) + "]"), 0.0, 1e-14 * scale);
+    EXPECT_NEAR(l.var("c_fc[" + std::to_string(k) + "]"), 0.0, 1e-14 * scale);
+  }
+  EXPECT_LT(l.var("c_frmax"), 0.0);
+  EXPECT_LT(l.var("c_frmin"), -0.1 * scale * b);
 }
