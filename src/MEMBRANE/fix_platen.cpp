@@ -850,9 +850,10 @@ void FixPlaten::parse_seal(const char *name)
 
 /* ----------------------------------------------------------------------
    the sealed ring: each atom of the seal group is put on the plane at its
-   x, y (z = zp - (n_x (x - x0) + n_y (y - y0)) / n_z) with the plane's
-   vertical velocity there (d/dt of that z at fixed x, y, dn/dt = omega x n);
-   x, y and their velocities stay with the atoms' own integrator (fix nve).
+   x, y (z = zp - (n_x (x - x0) + n_y (y - y0)) / n_z) with that z's rate of
+   change as the atom moves (dn/dt = omega x n, and -(n_x v_x + n_y v_y) / n_z
+   for the atom's own motion along a tilted plane); x, y and their
+   velocities stay with the atoms' own integrator (fix nve).
    After the other fixes' initial_integrate (position and velocity at the
    force computation) and final_integrate (the velocity at the end of the
    step); the atoms' vertical forces are not applied to anything.
@@ -896,7 +897,8 @@ void FixPlaten::seal_atoms(int setz)
       s[2] = f[i][2];
       x[i][2] = zp - h / nz;
     }
-    v[i][2] = vz - (dn[0] * rx + dn[1] * ry) / nz + h * dn[2] / (nz * nz);
+    v[i][2] = vz - (dn[0] * rx + dn[1] * ry) / nz + h * dn[2] / (nz * nz) -
+        (normal[0] * v[i][0] + normal[1] * v[i][1]) / nz;
     if (!setz) {
       work += 0.5 * mvv2e * rmass[i] * (v[i][2] * v[i][2] - s[1] * s[1]) -
           0.5 * (s[2] + f[i][2]) * (x[i][2] - s[0]);

@@ -615,7 +615,7 @@ TEST(PlatenSeal, RingFollowsTheTiltingPlane)
         " center 1e-4 -2e-4 mass 1e-4 inertia 1e-9 mode velocity -0.05 tilt free granular " +
         PACK_LAW + " seal ring");
   const auto x0 = l.gather("x", 3);
-  double maxtilt = 0.0, maxerrz = 0.0, maxerrv = 0.0, maxerrxy = 0.0;
+  double maxtilt = 0.0, maxerrz = 0.0, maxerrv = 0.0, maxerrxy = 0.0, maxalong = 0.0;
   for (int chunk = 1; chunk <= 10; chunk++) {
     l.cmd("run 300");
     const auto x = l.gather("x", 3), v = l.gather("v", 3);
@@ -629,8 +629,13 @@ TEST(PlatenSeal, RingFollowsTheTiltingPlane)
       const int i = 3 * (60 + k);
       const double rx = x[i] - 1e-4, ry = x[i + 1] + 2e-4, h = ux * rx + uy * ry;
       maxerrz = std::max(maxerrz, std::abs(x[i + 2] - (zp - h / uz)));
-      maxerrv = std::max(
-          maxerrv, std::abs(v[i + 2] - (vp - (dux * rx + duy * ry) / uz + h * duz / (uz * uz))));
+      // d/dt of z = zp - h / uz along the atom's path: the plane's motion and
+      // rotation at fixed x, y, and the atom's own motion along the tilted plane
+      const double along = (ux * v[i] + uy * v[i + 1]) / uz;
+      maxalong = std::max(maxalong, std::abs(along));
+      maxerrv = std::max(maxerrv,
+                         std::abs(v[i + 2] -
+                                  (vp - (dux * rx + duy * ry) / uz + h * duz / (uz * uz) - along)));
       maxerrxy = std::max(maxerrxy, std::abs(x[i] - (x0[i] + 0.01 * t)));
       maxerrxy = std::max(maxerrxy, std::abs(x[i + 1] - (x0[i + 1] - 0.02 * t)));
     }
@@ -639,6 +644,20 @@ TEST(PlatenSeal, RingFollowsTheTiltingPlane)
   EXPECT_LT(maxerrz, 1e-15);
   EXPECT_LT(maxerrv, 1e-12);
   EXPECT_LT(maxerrxy, 1e-13);    // 3000 additions of v dt to x ~ 4e-3: rounding ~1e-15
+  EXPECT_GT(maxalong, 1e-6);     // the sideways term is there to be tested
+  // the same from the path itself: over one step the ring's z changes by the
+  // mean of its vz before and after (trapezoid, error ~ dt^2 z''' / 12)
+  {
+    const auto xa = l.gather("x", 3), va = l.gather("v", 3);
+    l.cmd("run 1");
+    const auto xb = l.gather("x", 3), vb = l.gather("v", 3);
+    double maxerrfd = 0.0;
+    for (int k = 0; k < nring; k++) {
+      const int i = 3 * (60 + k) + 2;
+      maxerrfd = std::max(maxerrfd, std::abs((xb[i] - xa[i]) / 1e-6 - 0.5 * (va[i] + vb[i])));
+    }
+    EXPECT_LT(maxerrfd, 1e-3 * maxalong);
+  }
   // the seal's atoms may not touch the platen as well
   l.cmd("fix_modify top seal none\nfix_modify bot seal all");
   expect_error(l, "run 0", "atoms are both in the contact group grains and in the seal group all");
