@@ -115,7 +115,7 @@ import triaxial_morphology as tm  # noqa: E402
 PEAK_FROM = 0.005   # strain from which the peak ratio is searched
 WINDOW = 0.005      # half width of the window means
 COLS = ["step", "strain", "sigma", "ratio", "epsv", "tx", "ty", "ncont", "nout", "rmaxn",
-        "erot", "fring", "V", "ratioF"]
+        "erot", "fring", "V", "ratioF", "tqx", "tqy", "rtqx", "rtqy"]
 LABEL = {"a": "(a) $u_0$, tilt free", "b": "(b) $u_0$, tilt frozen",
          "c": "(c) $2u_0$, tilt free", "d": "(d) $2u_0$, tilt frozen"}
 PARAMS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "potentials",
