@@ -859,9 +859,10 @@ void FixMembranePressure::write_data_section(int /*mth*/, FILE *fp, int n, doubl
 // restart and migration of the per-atom facet lists
 // ----------------------------------------------------------------------
 
-// global state: -(nfacets + 1) (negative: this format) and the work so
-// far; files of the first format hold nfacets (>= 0) alone.  Called on
-// every rank (the work is summed here), written by rank 0.
+// global state: -(nfacets + 1) and the work so far.  The code is negative
+// to tell this format (version 2) from version 1, which held nfacets
+// (>= 0) alone and is refused.  Called on every rank (the work is summed
+// here), written by rank 0.
 
 void FixMembranePressure::write_restart(FILE *fp)
 {
@@ -881,10 +882,11 @@ void FixMembranePressure::write_restart(FILE *fp)
 void FixMembranePressure::restart(char *buf)
 {
   const bigint code = *((bigint *) buf);
-  if (code >= 0) {
-    nfacets = code;
-    return;
-  }
+  if (code >= 0)
+    error->all(FLERR,
+               "Fix membrane/pressure {}: restart data of format version 1; this build reads "
+               "only version 2",
+               id);
   nfacets = -code - 1;
   double work;
   memcpy(&work, buf + sizeof(bigint), sizeof(double));

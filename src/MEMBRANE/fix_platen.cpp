@@ -71,8 +71,9 @@ static inline double wall_distance(const double *xi, const double *p, const doub
 }
 
 static constexpr int NVALUES = 24;    // length of the global output vector
-// doubles in the global restart record: format 1 (state only, 12) and
-// format 2 (state, the version 2, the cumulative energies 21, 23, 24)
+// doubles in the global restart record after its length: the state (12),
+// the format version, the cumulative energies 21, 23, 24.  Version 1 (12
+// doubles: the state alone) is refused.
 static constexpr int NRESTART_V1 = 12;
 static constexpr int NRESTART = 16;
 static constexpr int RESTART_VERSION = 2;
@@ -402,7 +403,6 @@ int FixPlaten::setmask()
 
 void FixPlaten::init()
 {
-  MembraneContact::new_cache_epoch();    // masses may have changed since the last run
   dt = update->dt;
   model->dt = dt;
 
@@ -1071,7 +1071,7 @@ double FixPlaten::compute_scalar()
 /* ----------------------------------------------------------------------
    global state in the restart file: position, velocity, normal, angular
    velocity; mode and tilt are written for a consistency warning only;
-   then (format 2) the version and the cumulative energies 21, 23, 24
+   then the format version and the cumulative energies 21, 23, 24
 ------------------------------------------------------------------------- */
 
 void FixPlaten::write_restart(FILE *fp)
@@ -1107,14 +1107,19 @@ void FixPlaten::write_restart(FILE *fp)
 void FixPlaten::restart(char *buf)
 {
   auto *list = (double *) buf;
-  // format 1 (12 values, no energies) or format 2 (version 2, 16 values)
   const int nvalues = (int) list[0];
-  const bool v1 = (nvalues == NRESTART_V1);
-  if (!v1 && !(nvalues == NRESTART && (int) list[13] == RESTART_VERSION))
-    error->all(FLERR, "Fix platen: incompatible restart data");
-  edrive = v1 ? 0.0 : list[14];
-  edissip = v1 ? 0.0 : list[15];
-  eseal_base = v1 ? 0.0 : list[16];
+  if (nvalues == NRESTART_V1)
+    error->all(FLERR,
+               "Fix platen {}: restart data of format version 1; this build reads only version {}",
+               id, RESTART_VERSION);
+  if (nvalues != NRESTART || list[13] != RESTART_VERSION)
+    error->all(FLERR,
+               "Fix platen {}: restart data of an unknown format ({} values); this build reads "
+               "only version {}",
+               id, nvalues, RESTART_VERSION);
+  edrive = list[14];
+  edissip = list[15];
+  eseal_base = list[16];
   eseal_local = 0.0;
   zp = list[1];
   vz = list[2];

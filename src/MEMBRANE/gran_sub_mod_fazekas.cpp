@@ -18,6 +18,7 @@
 #include "error.h"
 #include "granular_model.h"
 #include "membrane_contact.h"
+#include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace Granular_NS;
@@ -104,13 +105,6 @@ GranSubModTangentialFazekas::GranSubModTangentialFazekas(GranularModel *gm, LAMM
   size_history = MembraneContact::NHISTORY;
 }
 
-void GranSubModTangentialFazekas::init()
-{
-  // pair granular initialises its models at every run; fix wall/gran only
-  // once, fix platen at every run (FixPlaten::init)
-  MembraneContact::new_cache_epoch();
-}
-
 void GranSubModTangentialFazekas::coeffs_to_local()
 {
   k = coeffs[0];
@@ -128,7 +122,10 @@ void GranSubModTangentialFazekas::calculate_forces()
   auto meff = [&]() {
     return gm->meff;
   };
-  const double gteff = MembraneContact::contact_damping(damp, gm->dt, damping_mode, h, meff, share);
+  // the setup of every run recomputes the cached dashpot (contact_damping()),
+  // for pair granular, fix wall/gran(/region) and fix platen alike
+  const double gteff = MembraneContact::contact_damping(damp, gm->dt, damping_mode,
+                                                        update->setupflag, h, meff, share);
   MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr,
                                     gm->dt, gm->history_update, h, gm->fs);
 }

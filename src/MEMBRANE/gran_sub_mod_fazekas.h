@@ -54,7 +54,6 @@ namespace Granular_NS {
   class GranSubModTangentialFazekas : public GranSubModTangential {
    public:
     GranSubModTangentialFazekas(class GranularModel *, class LAMMPS *);
-    void init() override;
     void coeffs_to_local() override;
     void mix_coeffs(double *, double *) override;
     void calculate_forces() override;

@@ -9,13 +9,12 @@
 /* ----------------------------------------------------------------------
    MEMBRANE package: code-generation setting for the package's hot loops,
    included first by the source files whose loops gain from it (the pair
-   style and fix membrane/pressure; bond membrane's loop does not: +5 %).
+   style and fix membrane/pressure; not bond membrane, whose loop loses).
 
    GCC's SLP vectoriser packs the 3-vectors of these loops into pairs of SSE
-   lanes and spends more instructions on shuffles than it saves: measured
-   with valgrind --tool=callgrind (bench/README.md), switching it off takes
-   8 % of the instructions out of the pair loop and 25 % out of the facet
-   loop of fix membrane/pressure.  Other compilers are left alone.
+   lanes and spends more instructions on shuffles than it saves, so it is
+   switched off for them (the instruction counts are in bench/README.md).
+   Other compilers are left alone.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_MEMBRANE_COMPILE_H

@@ -36,7 +36,6 @@
 #ifndef LMP_MEMBRANE_CONTACT_H
 #define LMP_MEMBRANE_CONTACT_H
 
-#include <chrono>
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -52,9 +51,8 @@ namespace MembraneContact {
   // per-contact history: the 3d tangential displacement xi, then the stable
   // dashpot's coefficient cached when the contact forms (the exponential is
   // the most expensive part of the law) and the key it was computed for
-  // (gt*dt*cache_scale()), so a change of gt, dt or of the masses between
-  // runs recomputes it; masses changed during a run (fix adapt) do not.  The cache is read with
-  // fabs(): LAMMPS stores the partner's copy of a pair history negated.
+  // (gt*dt*share), see contact_damping().  The cache is read with fabs():
+  // LAMMPS stores the partner's copy of a pair history negated.
   static constexpr int NHISTORY = 5;
 
   /* normal force magnitude; delta > 0 overlap, vn = v_rel . n */
@@ -87,37 +85,25 @@ namespace MembraneContact {
     return -mt * expm1(-a) / dt;
   }
 
-  /* the cache below is keyed with gt*dt times cache_scale(), which
-     new_cache_epoch() changes: the package's contact styles call it when
-     they are initialised (at every run), so masses set between runs reach
-     the contacts formed before them (recomputing gives the same value when
-     nothing changed: results do not depend on the scale).  The first epoch
-     comes from the clock, so a restart's keys do not match a new process's
-     by chance.  One scale per shared object (LAMMPS, the plugin). */
-
-  inline double &cache_scale()
-  {
-    static double scale = 1.0;
-    return scale;
-  }
-
-  inline void new_cache_epoch()
-  {
-    static unsigned epoch = (unsigned) std::chrono::steady_clock::now().time_since_epoch().count();
-    epoch = (epoch + 1u) & 0xfffffu;
-    cache_scale() = 1.0 + epoch * 0x1p-30;    // distinct keys for distinct epochs
-  }
-
   /* the effective dashpot of a contact with history h (NHISTORY values),
-     from the cache or computed with meff() and cached */
+     from the cache or computed with meff() and cached.  The cache is valid
+     while gt*dt*share is the key it was computed for.  renew != 0 (the
+     callers pass update->setupflag) recomputes it whatever the key: the
+     setup of every run evaluates every contact, so masses set between runs
+     (set mass/density, a different rigid body or fix freeze group) and
+     histories read from a restart file are taken up at the first force
+     computation of the next run.  Recomputing gives the same value when
+     nothing changed, so the renewal does not change results.  Masses
+     changed during a run (fix adapt) reach only the contacts that form
+     after the change. */
 
   template <class MeffFn>
-  static inline double contact_damping(double gt, double dt, int mode, double *h, MeffFn meff,
-                                       double share = 1.0)
+  static inline double contact_damping(double gt, double dt, int mode, int renew, double *h,
+                                       MeffFn meff, double share = 1.0)
   {
     if (mode == LITERAL || gt == 0.0) return gt;
-    const double key = gt * dt * share * cache_scale();
-    if (fabs(h[4]) == key) return fabs(h[3]);
+    const double key = gt * dt * share;
+    if (!renew && fabs(h[4]) == key) return fabs(h[3]);
     const double g = tangential_damping(gt, meff(), dt, mode, share);
     h[3] = g;
     h[4] = key;
@@ -257,8 +243,8 @@ namespace MembraneContact {
                                   double *torj, double &fnout, double *fsout, Energy *en = nullptr)
   {
     const double r = sqrt(rsq);
-    // 1/r as r * (1/r^2): the division starts with the sqrt instead of
-    // after it (measured 2-3 % of the pair loop, bench/README.md)
+    // 1/r as r * (1/r^2): the division does not wait for the sqrt, the two
+    // are in flight together (bench/README.md, the pair loop)
     const double rinv = r * (1.0 / rsq);
     const double delta = radi + radj - r;
     const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};

@@ -270,7 +270,6 @@ void PairGranFazekasHistory::init_style()
                "Pair style gran/fazekas/history requires ghost atoms to store velocity: "
                "use 'comm_modify vel yes'");
   if (lmp->citeme) lmp->citeme->add(cite_membrane);
-  MembraneContact::new_cache_epoch();    // masses may have changed since the last run
   PairGranHookeHistory::init_style();
 }
 
@@ -287,22 +286,17 @@ double PairGranFazekasHistory::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
-// restart settings: tdamp + RESTART_V3, then the dissipation flag, the
-// energy dissipated so far (summed over the ranks; rank 0 carries it on)
-// and the number of the history fix's ID (see use_history_id()).  Files of
-// the second format (tdamp + RESTART_V2) lack the number: their writers
-// numbered the history fix with the smallest free number, 0 for a lone
-// pair style; files of the first format hold tdamp (0 or 1) alone, written
-// by builds that used the instance number (0 in a fresh process).
-static constexpr int RESTART_V2 = 16;
-static constexpr int RESTART_V3 = 32;
-// the fourth format (tdamp + RESTART_V4) adds tshare at the end; the
-// earlier ones were written with tshare 1
-static constexpr int RESTART_V4 = 64;
+// restart settings: a code, tdamp + RESTART_CODE (the format version in
+// the code: tdamp is 0 or 1), then the dissipation flag, the energy
+// dissipated so far (summed over the ranks; rank 0 carries it on), the
+// number of the history fix's ID (see use_history_id()) and tshare.  The
+// code was tdamp + 0, 16 and 32 in versions 1-3, which this build refuses.
+static constexpr int RESTART_VERSION = 4;
+static constexpr int RESTART_CODE = 64;
 
 void PairGranFazekasHistory::write_restart_settings(FILE *fp)
 {
-  const int code = tdamp + RESTART_V4;
+  const int code = tdamp + RESTART_CODE;
   fwrite(&code, sizeof(int), 1, fp);
   fwrite(&dissipation_flag, sizeof(int), 1, fp);
   fwrite(&dissipated_total, sizeof(double), 1, fp);
@@ -314,25 +308,31 @@ void PairGranFazekasHistory::read_restart_settings(FILE *fp)
 {
   int code = 0, history_id = 0;
   double total = 0.0, share = 1.0;
-  dissipation_flag = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&code, 1, MPI_INT, 0, world);
+  const int mode = code - RESTART_CODE;
+  if (mode != MembraneContact::STABLE && mode != MembraneContact::LITERAL) {
+    if (code >= 0 && code < 16 * (RESTART_VERSION - 1) && code % 16 < 2)
+      error->all(FLERR,
+                 "Pair style gran/fazekas/history: restart data of format version {}; this build "
+                 "reads only version {}",
+                 code / 16 + 1, RESTART_VERSION);
+    error->all(FLERR,
+               "Pair style gran/fazekas/history: restart data of an unknown format (code {}); "
+               "this build reads only version {}",
+               code, RESTART_VERSION);
+  }
+  tdamp = mode;
   if (comm->me == 0) {
-    utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
-    if (code >= RESTART_V2) {
-      utils::sfread(FLERR, &dissipation_flag, sizeof(int), 1, fp, nullptr, error);
-      utils::sfread(FLERR, &total, sizeof(double), 1, fp, nullptr, error);
-    }
-    if (code >= RESTART_V3) utils::sfread(FLERR, &history_id, sizeof(int), 1, fp, nullptr, error);
-    if (code >= RESTART_V4) utils::sfread(FLERR, &share, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dissipation_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &total, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &history_id, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &share, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&share, 1, MPI_DOUBLE, 0, world);
   tshare = share;
-  MPI_Bcast(&code, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&history_id, 1, MPI_INT, 0, world);
-  tdamp = code >= RESTART_V4 ? code - RESTART_V4
-      : code >= RESTART_V3   ? code - RESTART_V3
-      : code >= RESTART_V2   ? code - RESTART_V2
-                             : code;
   use_history_id(history_id);
   MPI_Bcast(&total, 1, MPI_DOUBLE, 0, world);
   dissipated_total = total;

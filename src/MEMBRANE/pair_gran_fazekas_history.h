@@ -78,13 +78,14 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   // returns the energy its contacts dissipated in this step (each pair once
   // over all ranks: half of a pair with a ghost when newton_pair is off).
   // NEWTON is newton_pair, a template argument as in LAMMPS's /omp pair
-  // styles (with the special-bits branch below: pair time 0.93 [0.72, 1.15]
-  // of the loop that tested newton_pair at run time, 16 interleaved
-  // segments, 13 of them faster; bench/README.md)
+  // styles, so that the test of newton_pair is not in the inner loop
+  // (bench/README.md, the pair loop)
   template <bool ENERGY, bool NEWTON, class Tally>
   double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
   {
     const int update_history = update->setupflag ? 0 : 1;
+    // the setup of a run recomputes the cached dashpots (contact_damping())
+    const int renew = !update_history;
     double *const *x = atom->x;
     double *const *v = atom->v;
     double *const *omega = atom->omega;
@@ -156,7 +157,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
           return pair_meff(i, j);
         };
         const double gteff =
-            MembraneContact::contact_damping(c.gt, dtl, mode, history, meff, share);
+            MembraneContact::contact_damping(c.gt, dtl, mode, renew, history, meff, share);
         MembraneContact::pair_contact(c, gteff, dtl, update_history, del, rsq, radi, radj, v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr, ENERGY ? &en : nullptr);

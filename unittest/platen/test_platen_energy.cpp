@@ -9,6 +9,8 @@
 // halving dt.
 #include "membrane_testing.h"
 
+#include "exceptions.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -348,7 +350,7 @@ TEST(PlatenEnergy, SealWorkIsKineticPlusPotentialChange)
 }
 
 // ---------------------------------------------------------------------------
-// 8: restart and rank count; scalar and energy yes; other laws; old restarts
+// 8: restart and rank count; scalar and energy yes; other laws; old restarts refused
 
 namespace {
 
@@ -438,24 +440,26 @@ TEST(PlatenEnergyRestart, CumulativeEntriesContinue)
   }
 }
 
-TEST(PlatenEnergyRestart, ReadsTheFormerRestartFormat)
+TEST(PlatenEnergyRestart, RefusesTheFormerRestartFormat)
 {
-  // written by fix platen before the energies existed (format 1: 12 values):
-  // one sphere below a force-controlled platen after 1000 steps
+  // written by fix platen before the energies existed (format version 1:
+  // 12 values): one sphere below a force-controlled platen after 1000 steps.
+  // This build reads only version 2: the fix command that takes the restart
+  // data stops with an error that names the fix and both versions
   Lmp l(MPI_COMM_SELF);
   l.cmd("read_restart " + std::string(MEMBRANE_SOURCE_DIR) +
         "/unittest/platen/data/platen_v1.restart\ncomm_modify vel yes\nfix 1 all nve/sphere");
-  l.cmd("fix top all platen hi 0.00052 mass 1e-4 mode force -1e-3 granular " + law(10, 0, 0.5));
-  l.cmd("run 0");
-  EXPECT_DOUBLE_EQ(l.var("f_top[1]"), 0.00051995);
-  EXPECT_NEAR(l.var("f_top[2]"), -1e-3, 1e-15);
-  EXPECT_EQ(l.var("f_top[21]"), 0.0);
-  EXPECT_EQ(l.var("f_top[23]"), 0.0);
-  EXPECT_NEAR(l.var("f_top[20]") / (0.5 * 1e-4 * 1e-6), 1.0, 1e-12);
-  l.cmd("run 100");
-  // no contact: the work of the constant force, F dz = F (v0 t + F t^2 / 2M)
-  const double t = 100 * 1e-7;
-  EXPECT_NEAR(l.var("f_top[21]") / (1e-3 * (1e-3 * t + 0.5 * 10.0 * t * t)), 1.0, 1e-9);
+  try {
+    l.lmp->input->one("fix top all platen hi 0.00052 mass 1e-4 mode force -1e-3 granular " +
+                      law(10, 0, 0.5));
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_NE(std::string(e.what()).find("Fix platen top: restart data of format version 1; "
+                                         "this build reads only version 2"),
+              std::string::npos)
+        << "message: " << e.what();
+    return;
+  }
+  ADD_FAILURE() << "no error from fix platen on a restart of format version 1";
 }
 
 TEST(PlatenEnergy, ScalarIsElasticEnergyAndEnergyYes)
