@@ -18,11 +18,12 @@ t0=$(date +%s)
 stamp() { echo "setup: [$(( $(date +%s) - t0 )) s] $*"; }
 
 # 1. Debian packages (only what is missing; no other download of any kind;
-#    valgrind: the hardening_valgrind test; patch: tools/patches)
+#    valgrind: the hardening_valgrind test; patch: tools/patches;
+#    python3-sphinx: the docs build, test docs_sphinx)
 PKGS=(build-essential cmake ccache git pkg-config xz-utils ca-certificates
       libopenmpi-dev openmpi-bin libpng-dev libjpeg-dev zlib1g-dev
       libyaml-dev libgtest-dev libgmock-dev googletest python3 python3-numpy python3-matplotlib
-      valgrind patch)
+      valgrind patch python3-sphinx)
 if grep -q "MEMBRANE_WITH_KSPACE=ON" <<< "${MEMBRANE_CMAKE_ARGS:-}"; then PKGS+=(libfftw3-dev); fi
 missing=()
 for p in "${PKGS[@]}"; do
