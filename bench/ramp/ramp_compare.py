@@ -4,7 +4,9 @@ bench/ramp/ramp_sweep.sh:
 
     /usr/bin/python3 bench/ramp/ramp_compare.py OUTDIR [--json PATH]
 
-For each OUTDIR/ramp<R>/ with curve.run_a.dat and curve.run_c.dat: the first
+For each OUTDIR/ramp<R>/ and OUTDIR/affine/ (in.run's default start, the
+velocity field of a uniform compression, listed as ramp "affine") with
+curve.run_a.dat and curve.run_c.dat: the first
 point's sigma/sigma0, the largest sigma/sigma0 below 0.1 % strain (the
 impact stress of a sudden start shows there), and on a grid of 0.05 %
 strain from 0.05 % to the strain reached (curves smoothed over 0.05 %) the
@@ -36,10 +38,11 @@ def main():
     dirs = sorted((d for d in glob.glob(os.path.join(a.outdir, "ramp*"))
                    if os.path.isdir(d) and re.fullmatch(r"ramp[0-9.e-]+", os.path.basename(d))),
                   key=lambda d: float(re.sub("^ramp", "", os.path.basename(d))))
+    if os.path.isdir(os.path.join(a.outdir, "affine")):
+        dirs.insert(0, os.path.join(a.outdir, "affine"))
     for d in dirs:
-        if not os.path.isdir(d):
-            continue
-        ramp = float(re.sub("^ramp", "", os.path.basename(d)))
+        name = os.path.basename(d)
+        ramp = "affine" if name == "affine" else float(re.sub("^ramp", "", name))
         ca = ta.read_curve(os.path.join(d, "curve.run_a.dat"))
         cc = ta.read_curve(os.path.join(d, "curve.run_c.dat"))
         if ca is None or cc is None:
@@ -60,10 +63,10 @@ def main():
              "rms_c_minus_a": float(np.sqrt(np.mean(diff ** 2))),
              "noise_rms_a": noise, "strain_reached": float(smax)}
         res[str(ramp)] = r
-        l, = ax.plot(ca["strain"], ca["ratio"], lw=0.8, label="ramp %g: (a)" % ramp)
+        l, = ax.plot(ca["strain"], ca["ratio"], lw=0.8, label="ramp %s: (a)" % ramp)
         ax.plot(cc["strain"], cc["ratio"], lw=0.8, ls="--", color=l.get_color(), label="(c)")
-        print("ramp %-7g first a/c %.3f/%.3f  max<0.1%% a/c %.3f/%.3f  |c-a| max %.4f at %.4f,"
-              " rms %.4f; noise of (a) %.4f" % (ramp, r["first_a"], r["first_c"],
+        print("ramp %-7s first a/c %.3f/%.3f  max<0.1%% a/c %.3f/%.3f  |c-a| max %.4f at %.4f,"
+              " rms %.4f; noise of (a) %.4f" % (str(ramp), r["first_a"], r["first_c"],
                                                 r["max_below_0.001_a"], r["max_below_0.001_c"],
                                                 r["max_abs_c_minus_a"], r["at_strain"],
                                                 r["rms_c_minus_a"], noise))
