@@ -104,13 +104,18 @@ def run_in(a, out, strain, np=1, tag="run", preexec=None, fsize=None):
                          cwd=frozen_inputs(a.work), env=ENV, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True, preexec_fn=preexec)
     if fsize is not None:
-        while p.poll() is None:
-            if os.path.isfile(log):
-                resource.prlimit(p.pid, resource.RLIMIT_FSIZE, (fsize, fsize))
-                break
-            time.sleep(0.005)
+        limit_once_logging(p, log, fsize)
     text = p.communicate()[0]
     return p.returncode, text
+
+
+def limit_once_logging(p, log, fsize):
+    """RLIMIT_FSIZE = fsize on process p as soon as it has created its log"""
+    while p.poll() is None:
+        if os.path.isfile(log):
+            resource.prlimit(p.pid, resource.RLIMIT_FSIZE, (fsize, fsize))
+            return
+        time.sleep(0.002)
 
 
 def fresh_out(a, name):
@@ -323,7 +328,9 @@ def case_disk(a):
 
     def attempt(what, **kw):
         rc, text = run_in(a, out, 0.01, tag=what.split()[0], **kw)
-        err = [l for l in text.splitlines() if "ERROR" in l and "print" not in l]
+        # LAMMPS's own error lines and in.save's; Open MPI may add ORTE_ERROR_LOG
+        # lines of its own after an abort
+        err = [l for l in text.splitlines() if l.startswith("ERROR")]
         print("  %s: rc %d, %s" % (what, rc, err[-1] if err else "no ERROR line"))
         check(rc != 0, "%s: non-zero exit status" % what)
         check(bool(err), "%s: an ERROR line" % what)
@@ -363,14 +370,11 @@ def control_plain_write_restart(a, restart):
         for f in (ctl, os.path.join(a.work, "log.control")):
             if os.path.exists(f):
                 os.remove(f)
-        p = subprocess.Popen([a.lmp, "-in", inp, "-log", os.path.join(a.work, "log.control")],
-                             env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                             preexec_fn=ignore_xfsz)
-        while fsize is not None and p.poll() is None:
-            if os.path.isfile(os.path.join(a.work, "log.control")):
-                resource.prlimit(p.pid, resource.RLIMIT_FSIZE, (fsize, fsize))
-                break
-            time.sleep(0.002)
+        log = os.path.join(a.work, "log.control")
+        p = subprocess.Popen([a.lmp, "-in", inp, "-log", log], env=ENV, stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, text=True, preexec_fn=ignore_xfsz)
+        if fsize is not None:
+            limit_once_logging(p, log, fsize)
         text = p.communicate()[0]
         return p.returncode, text
 
