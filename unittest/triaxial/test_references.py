@@ -15,22 +15,21 @@ doc/triaxial.rst claims of them (issue 19):
 import glob
 import gzip
 import os
+import sys
 import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import triaxial_analysis as ta  # noqa: E402
 
 TRI = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                     "examples", "triaxial"))
 
 
 def curve(path):
-    """(strain, sigma/sigma0) of a curve file, the last line of each step"""
-    rows = {}
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            w = line.split()
-            rows[int(w[0])] = (float(w[1]), float(w[3]))
-    return [rows[k] for k in sorted(rows)]
+    """(strain, sigma/sigma0) of a curve file, through the analysis's reader
+    (the last line of each step kept)"""
+    c = ta.read_curve(path)
+    return list(zip(c["strain"], c["ratio"]))
 
 
 class References(unittest.TestCase):
