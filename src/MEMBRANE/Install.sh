@@ -40,8 +40,14 @@ action pair_gran_fazekas_history.cpp pair_gran_hooke_history.h
 action pair_gran_fazekas_history.h pair_gran_hooke_history.h
 action gran_sub_mod_fazekas.cpp granular_model.h
 action gran_sub_mod_fazekas.h granular_model.h
+action fix_platen_contact.cpp granular_model.h
+action fix_platen_contact.h granular_model.h
 action fix_platen.cpp granular_model.h
 action fix_platen.h granular_model.h
+action fix_platen_zcylinder.cpp granular_model.h
+action fix_platen_zcylinder.h granular_model.h
+action platen_seal.cpp granular_model.h
+action platen_seal.h granular_model.h
 action compute_membrane_outside.cpp granular_model.h
 action compute_membrane_outside.h granular_model.h
 

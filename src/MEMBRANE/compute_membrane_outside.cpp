@@ -76,9 +76,6 @@ void ComputeMembraneOutside::init()
     if (!platen[k])
       error->all(FLERR, "Compute membrane/outside: fix {} is a fix {}, not a fix platen",
                  idplaten[k], f->style);
-    if (!platen[k]->is_plane())
-      error->all(FLERR, "Compute membrane/outside: fix platen {} is a zcylinder, not a platen",
-                 idplaten[k]);
   }
   if (group->count(inodes) == 0)
     error->all(FLERR, "Compute membrane/outside: node group {} has no atoms", group->names[inodes]);

@@ -245,7 +245,7 @@ void FixMembranePressure::init()
       if (!ifix)
         error->all(FLERR, "Fix membrane/pressure caps platen: fix {} does not exist", capid[k]);
       capfix[k] = dynamic_cast<FixPlaten *>(ifix);
-      if (!capfix[k] || !capfix[k]->is_plane())
+      if (!capfix[k])
         error->all(FLERR,
                    "Fix membrane/pressure caps platen: fix {} is not a fix platen lo or hi (style "
                    "{})",

@@ -23,6 +23,7 @@
 #include "compute_membrane_outside.h"
 #include "fix_membrane_pressure.h"
 #include "fix_platen.h"
+#include "fix_platen_zcylinder.h"
 #include "pair_gran_fazekas_history.h"
 
 using namespace LAMMPS_NS;
@@ -51,6 +52,8 @@ const Entry entries[] = {
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
      &create_with_args<FixMembranePressure>},
     {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_with_args<FixPlaten>},
+    {"fix", "platen/zcylinder", "MEMBRANE hard cylinder with the platen's contacts", nullptr,
+     &create_with_args<FixPlatenZCylinder>},
     {"compute", "membrane/outside", "MEMBRANE grains outside the membrane and platens", nullptr,
      &create_with_args<ComputeMembraneOutside>},
 };

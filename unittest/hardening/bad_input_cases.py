@@ -263,7 +263,7 @@ add("platen", "platen_dissipation_not_boolean", SPHERE_RUN +
     "fix top all platen hi 0.01 dissipation often granular " + LAW + "\n",
     r"Expected boolean parameter", PL)
 add("platen", "platen_bad_side", SPHERE_RUN + "fix top all platen up 0.01 granular " + LAW + "\n",
-    r"side must be lo, hi or zcylinder, not up", PL)
+    r"side must be lo or hi, not up", PL)
 add("platen", "platen_nonnumeric_z0", SPHERE_RUN + "fix top all platen hi top granular " + LAW + "\n",
     r"floating point parameter instead of 'top'", PL)
 add("platen", "platen_no_granular", SPHERE_RUN + "fix top all platen hi 0.01 mass 1\n",

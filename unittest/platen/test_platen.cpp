@@ -720,13 +720,19 @@ TEST(PlatenErrors, ClearMessages)
   expect_error(l, "fix p all platen hi 0.001 mass -1" + g, "Fix platen: mass must be >= 0");
   expect_error(l, "fix p all platen hi 0.001 inertia -1e-7" + g,
                "Fix platen: inertia must be >= 0");
-  expect_error(l, "fix p all platen up 0.001" + g, "Fix platen: side must be lo, hi or zcylinder");
-  expect_error(l, "fix p all platen zcylinder 0" + g,
-               "Fix platen zcylinder: radius must be > 0, not 0");
-  expect_error(l, "fix p all platen zcylinder 0.01 mode velocity -1" + g,
-               "Fix platen zcylinder: the cylinder is fixed");
-  l.cmd("fix c all platen zcylinder 0.01" + g);
-  expect_error(l, "fix_modify c mode velocity -1", "the zcylinder is fixed");
+  expect_error(l, "fix p all platen up 0.001" + g, "Fix platen: side must be lo or hi, not up");
+  expect_error(l, "fix p all platen zcylinder 0.01" + g,
+               "Fix platen: the hard cylinder is fix platen/zcylinder");
+  expect_error(l, "fix p all platen/zcylinder 0" + g,
+               "Fix platen/zcylinder: radius must be > 0, not 0");
+  expect_error(l, "fix p all platen/zcylinder 0.01" + g + " mode velocity -1",
+               "Fix platen/zcylinder: unknown keyword mode");
+  expect_error(l, "fix p all platen/zcylinder 0.01 seal all" + g,
+               "Fix platen/zcylinder: unknown keyword seal");
+  expect_error(l, "fix p all platen/zcylinder 0.01 center 0 0", "Fix platen/zcylinder: missing granular");
+  l.cmd("fix c all platen/zcylinder 0.01" + g);
+  expect_error(l, "fix_modify c mode velocity -1", "fix_modify");
+  expect_error(l, "fix_modify c seal all", "fix_modify");
   l.cmd("unfix c");
   expect_error(l, "fix p all platen hi", "Illegal fix platen command: missing argument");
   expect_error(l, "fix p all platen hi 0.001 mass 1e-3", "Fix platen: missing granular keyword");
@@ -802,7 +808,7 @@ TEST(HardCylinder, SameCollisionAsFlatWall)
   EXPECT_NEAR(hcyl.e, 1.0, 1e-6);
 }
 
-// fix platen zcylinder, the near-atoms scan of the platen machinery, against
+// fix platen/zcylinder, the near-atoms scan of the platen machinery, against
 // fix wall/gran zcylinder with the same law: grains thrown at the wall with
 // friction (history) and spin, the same numbers to round-off
 std::vector<double> thrown_at_cylinder(const std::string &cylfix, double &maxcontacts)
@@ -817,7 +823,7 @@ std::vector<double> thrown_at_cylinder(const std::string &cylfix, double &maxcon
   const std::string id = cylfix.substr(4, cylfix.find(' ', 4) - 4);
   for (int k = 0; k < 20; k++) {
     l.cmd("run 250");
-    if (id == "pcyl") maxcontacts = std::max(maxcontacts, l.var("f_pcyl[10]"));
+    if (id == "pcyl") maxcontacts = std::max(maxcontacts, l.var("f_pcyl[4]"));
   }
   std::vector<double> st = l.gather("x", 3);
   for (const char *name : {"v", "omega"}) {
@@ -832,7 +838,7 @@ TEST(HardCylinder, PlatenZcylinderEqualsWallGran)
   const double Rc = 2.0 * SPACING + 1.05 * R;
   double cp = 0.0, cw = 0.0;
   const auto p =
-      thrown_at_cylinder("fix pcyl all platen zcylinder " + num(Rc) + " granular " + PACK_LAW, cp);
+      thrown_at_cylinder("fix pcyl all platen/zcylinder " + num(Rc) + " granular " + PACK_LAW, cp);
   const auto w = thrown_at_cylinder(
       "fix wcyl all wall/gran granular " + PACK_LAW + " zcylinder " + num(Rc), cw);
   EXPECT_GE(cp, 3.0);    // several grains hit the wall

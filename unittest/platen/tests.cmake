@@ -1,4 +1,4 @@
-# fix platen (src/MEMBRANE/fix_platen.*) and the hard cylinder of the preparation
+# fix platen and fix platen/zcylinder (src/MEMBRANE/fix_platen*.*, platen_seal.*)
 membrane_add_test(test_platen SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_platen.cpp NP 1 2
   LABELS platen)
 # LAMMPS's fix regression harness (positions, velocities, global vector after
