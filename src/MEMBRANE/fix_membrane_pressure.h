@@ -17,49 +17,26 @@ FixStyle(membrane/pressure,FixMembranePressure);
 #ifndef LMP_FIX_MEMBRANE_PRESSURE_H
 #define LMP_FIX_MEMBRANE_PRESSURE_H
 
-#include "fix.h"
+#include "fix_membrane_facets.h"
 
 namespace LAMMPS_NS {
 
-class FixMembranePressure : public Fix {
+class FixMembranePressure : public FixMembraneFacets {
  public:
   FixMembranePressure(class LAMMPS *, int, char **);
   ~FixMembranePressure() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
-  void setup_pre_neighbor() override;
   void min_setup(int) override;
-  void min_pre_neighbor() override;
-  void pre_neighbor() override;
   void post_force(int) override;
   void post_force_respa(int, int, int) override;
   void min_post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
 
-  void read_data_header(char *) override;
-  void read_data_section(char *, int, char *, tagint) override;
-  bigint read_data_skip_lines(char *) override;
-  void write_data_header(FILE *, int) override;
-  void write_data_section_size(int, int &, int &) override;
-  void write_data_section_pack(int, double **) override;
-  void write_data_section_keyword(int, FILE *) override;
-  void write_data_section(int, FILE *, int, double **, int) override;
-
   void write_restart(FILE *) override;
   void restart(char *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
-
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-
-  double memory_usage() override;
 
   // flux of F = (x,y,0)/2 through the part of triangle (a,b,c) on the inner
   // side of two planes (point[k], unit normal[k] into the sample), plus, with
@@ -83,15 +60,6 @@ class FixMembranePressure : public Fix {
   double cappoint[2][3], capnormal[2][3];    // the planes of the last post_force()
   int ilevel_respa;
 
-  bigint nfacets;         // total number of facets in the system
-  bigint nfacets_file;    // number in the data file being read
-  int nmax_previous;
-  int *num_facet;    // per atom: facets this atom is part of
-  tagint **facet_atom1, **facet_atom2, **facet_atom3;
-
-  int nfacetlist, maxfacetlist;    // facets this proc computes
-  int **facetlist;                 // local indices (closest images) of the 3 nodes
-
   // force[3], area, volume (capped), membrane volume, work so far (global[6]:
   // the sum over the ranks at the last accumulate())
   double local[7], global[7];
@@ -103,8 +71,7 @@ class FixMembranePressure : public Fix {
   void evaluate_variables();
   void accumulate();
   void check_facets();
-  void count_facets();
-  void check_node_exclusion();
+  template <bool WORK> double apply_pressure(double pf);
 };
 
 }    // namespace LAMMPS_NS
