@@ -1,21 +1,15 @@
 """The triaxial scene of examples/triaxial for the benchmarks: initial data
 files (as examples/triaxial/gen.sh, with a seed) and the prepared state
 (examples/triaxial/in.prepare), kept in bench/build/tri-<scale>-s<seed>/."""
-import os, subprocess
-from benchlib import BUILD, ROOT, lammps
+import json, os, re
+from benchlib import BENCH, BUILD, ROOT, first_error, floats, lammps, parse_runs, python, read_vars
 
-PY = "/usr/bin/python3"
 TRI = os.path.join(ROOT, "examples", "triaxial")
 
 
 def scale_vars(scale):
-    v = {}
-    with open(os.path.join(TRI, "scale." + scale)) as f:
-        lines = f.readlines()
-    for line in lines:
-        w = line.split()
-        if len(w) >= 4 and w[0] == "variable":
-            v[w[1]] = w[3]
+    """the length factor s and the grain count of examples/triaxial/scale.<scale>"""
+    v = read_vars(os.path.join(TRI, "scale." + scale))
     return float(v["s"]), int(v["Ngrains"])
 
 
@@ -47,20 +41,16 @@ def prepared(scale="demo", seed=20051, np=1, log=print):
     box = "--box=%.10g,%.10g,%.10g,%.10g,%.10g,%.10g" % (-B, B, -B, B, -1e-3, Z1)
     tools = os.path.join(ROOT, "tools")
     if not os.path.exists(os.path.join(out, "data.grains")):
-        subprocess.check_call([PY, os.path.join(tools, "triaxial_sample.py"), "--grains", str(N),
-                               "--radius", repr(Rc), "--height", repr(Hc), box, "--seed", str(seed),
-                               "-o", os.path.join(out, "data.grains")], stdout=subprocess.DEVNULL)
+        python(os.path.join(tools, "triaxial_sample.py"), "--grains", N, "--radius", repr(Rc), "--height", repr(Hc),
+               box, "--seed", seed, "-o", os.path.join(out, "data.grains"), quiet=True)
     if not os.path.exists(os.path.join(out, "data.membrane")):
-        subprocess.check_call([PY, os.path.join(tools, "membrane_lattice.py"), "--radius", repr(Rm),
-                               "--height", repr(H), "--grains-types", "1", box,
-                               "-o", os.path.join(out, "data.membrane")], stdout=subprocess.DEVNULL)
+        python(os.path.join(tools, "membrane_lattice.py"), "--radius", repr(Rm), "--height", repr(H),
+               "--grains-types", 1, box, "-o", os.path.join(out, "data.membrane"), quiet=True)
     extra = {"maxrelax": 30000} if scale == "demo" else {}
     log("  preparing the %s sample, seed %d (examples/triaxial/in.prepare, %d rank(s)) ..." % (scale, seed, np))
     lammps(os.path.join(TRI, "in.prepare"), os.path.join(out, "log.prepare"), np=np, cwd=TRI,
            variables=dict(scale=scale, out=out, **extra))
     return out
-
-
 
 
 def with_tshare(tag, v, tshare):
@@ -80,9 +70,6 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     step strain sigma ratio epsv tiltx tilty), log, command.
     A run with the same options as a stored one (log.<name>.json) is not
     repeated unless BENCH_FRESH=1 (run_all.py --fresh)."""
-    import re
-    from benchlib import parse_runs
-    bench = os.path.dirname(os.path.abspath(__file__))
     prep = os.path.abspath(prep)
     log = os.path.join(prep, "log." + name)
     cname = "curve." + name
@@ -91,7 +78,6 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     cache = log + ".json"
     key = [np, nthreads, extra, sorted((k, str(x)) for k, x in vv.items())]
     if reuse and os.environ.get("BENCH_FRESH") != "1" and os.path.exists(cache):
-        import json
         with open(cache) as f:
             old = json.load(f)
         if old.get("key") == json.loads(json.dumps(key)):
@@ -99,15 +85,14 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     for f in (log, os.path.join(prep, cname)):
         if os.path.exists(f):
             os.remove(f)
-    cmd, t = lammps(os.path.join(bench, "accuracy", "in.compress"), log, np=np, nthreads=nthreads,
+    cmd, t = lammps(os.path.join(BENCH, "accuracy", "in.compress"), log, np=np, nthreads=nthreads,
                     variables=vv, cwd=prep, check=False, extra=extra)
     res = {"name": name, "command": cmd, "log": os.path.relpath(log, ROOT), "vars": v, "ok": t >= 0}
     txt = ""
     if os.path.exists(log):
         with open(log, errors="replace") as f:
             txt = f.read()
-    err = [l for l in txt.splitlines() if l.startswith("ERROR")]
-    res["error"] = err[0] if err else ("exit code %d" % -t if t < 0 else None)
+    res["error"] = first_error(txt) or ("exit code %d" % -t if t < 0 else None)
     runs = [r for r in parse_runs(log) if r["label"] == name] if txt else []
     res["run"] = runs[-1] if runs else None
     m = re.search(r"^COMPRESS \S+ done: strain (\S+) ratio (\S+) outside (\S+) atoms (\S+) ke (\S+)", txt, re.M)
@@ -118,22 +103,13 @@ def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):
     rows = []
     if os.path.exists(cf):
         with open(cf) as f:
-            lines = f.readlines()
-        for line in lines:
-            if line.startswith("#"):
-                continue
-            w = line.split()
-            try:
-                rows.append([float(x) for x in w])
-            except ValueError:
-                rows.append([float("nan")] * len(w))
+            rows = [floats(line.split()) for line in f if not line.startswith("#")]
     res["curve"] = rows
     if any(x != x for r in rows for x in r):
         res["nan"] = True
     if res["ok"] and res["final"] and (res["final"]["outside"] > 0 or res["nan"]):
         res["ok"] = False
         res["error"] = "grains outside the membrane" if res["final"]["outside"] > 0 else "NaN in the output"
-    import json
     with open(cache, "w") as f:
         json.dump({"key": key, "res": res}, f)
     return res

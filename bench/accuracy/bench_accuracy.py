@@ -33,15 +33,18 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import triaxial_scene as ts  # noqa: E402
+from benchlib import BENCH, RESULTS, ROOT, figure, save, shown, write_json  # noqa: E402
 
 WINDOW = 200e-6   # s of simulated time per curve point (in.run: 200 steps of 1e-6 s)
 
 
 def nprint(dt):
+    """the steps of one curve point (WINDOW of simulated time) at dt"""
     return max(1, int(round(WINDOW / dt)))
 
 
 def ratio_on(grid, curve):
+    """sigma/sigma0 of a curve on the strain grid (None: short, or not finite)"""
     c = np.array(curve)
     if c.ndim != 2 or len(c) < 3:
         return None
@@ -112,29 +115,17 @@ def run(cfg, log=print, jobs=1):
     ref = one(specs[0][1], specs[0][2])
     if not ref["ok"]:
         raise RuntimeError("the reference run failed: %s" % ref["error"])
-    ens = [ref]
-    dead = set()
     sweep = {m: [] for m in ("stable", "literal")}
-    tiny, tight, skins = None, [], []
+    done = {"ens": [ref], "tiny": [], "tight": [], "skin": []}   # the runs of each role
     for role, tag, v in specs[1:]:
-        if role == "sweep":
-            if v["tdamp"] in dead:
-                continue
+        if role == "sweep" and not any(not r["ok"] for r in sweep[v["tdamp"]]):   # up to the first failure
             r = one(tag, v)
             r["dt"], r["tdamp"] = v["dt"], v["tdamp"]
             sweep[v["tdamp"]].append(r)
-            if not r["ok"]:
-                dead.add(v["tdamp"])
-        elif role == "ens":
-            ens.append(one(tag, v))
-        elif role == "tiny":
-            tiny = one(tag, v)
-        elif role == "tight":
-            tight.append(one(tag, v))
-        else:
-            r = one(tag, v)
-            r["skin"] = v["skin"]
-            skins.append(r)
+        elif role != "sweep":
+            done[role].append(dict(one(tag, v), **({"skin": v["skin"]} if role == "skin" else {})))
+    ens, tight, skins = done["ens"], done["tight"], done["skin"]
+    tiny = done["tiny"][0] if done["tiny"] else None
     ptight = cfg.get("acc_pert_tight")
 
     # ---- errors ----
@@ -176,7 +167,7 @@ def run(cfg, log=print, jobs=1):
     loo_pre = [dev(E[k], loo_m[k], pre) for k in range(n)]
     spread, spread_pre = max(loo), max(loo_pre)
     floor = [pre_err(E[k]) for k in range(1, n)]   # perturbed members vs the unperturbed reference
-    res = {"prepared_sample": os.path.relpath(prep, ts.ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
+    res = {"prepared_sample": os.path.relpath(prep, ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
            "tshare_stable": tshare,
            "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_velocity_m_s": 1e-9,
            "window_s": WINDOW, "eps_peak": eps_peak, "ratio_peak_ensemble_mean": float(smooth[ip]),
@@ -196,7 +187,7 @@ def run(cfg, log=print, jobs=1):
              "tdamp": r["vars"]["tdamp"], "skin": r["vars"]["skin"], "seed": r["vars"]["seed"],
              "cpu_s": st.get("cpu_s"), "wall_s": st.get("loop"), "steps": st.get("steps"),
              "neigh_builds": st.get("neigh_builds"), "sections": st.get("sections"),
-             "final": r["final"], "command": "cd bench && " + r["command"].replace(ts.ROOT + "/bench/", "")}
+             "final": r["final"], "command": shown("bench", r["command"], BENCH + "/")}
         rr = ratio_on(grid, r["curve"]) if r["ok"] else None
         if rr is not None:
             e["pre_peak_rms"], e["pre_peak_max"] = pre_err(rr)
@@ -220,13 +211,17 @@ def run(cfg, log=print, jobs=1):
         res["tiny_perturbation"] = entry(tiny)
         res["tiny_perturbation"]["pert_m_s"] = 1e-9
     tref = res["reference"]["cpu_s"] * dref   # cpu s x dt: the same for all dt if time ~ 1/dt
+
+    def largest(good, *keys):    # the largest dt of good that passes all keys (None: none)
+        return max([e["dt"] for e in good if all(e.get(k) for k in keys)] or [None], key=lambda x: x or 0)
+
     for m in sweep:
         good = [e for e in res["sweep"][m] if e["ok"]]
         fail = [e for e in res["sweep"][m] if not e["ok"]]
-        res["largest_dt_1pct_pre_peak_" + m] = max([e["dt"] for e in good if e.get("within_1pct_pre")] or [None], key=lambda x: x or 0)
-        res["largest_dt_within_spread_post_peak_" + m] = max([e["dt"] for e in good if e.get("within_spread_post")] or [None], key=lambda x: x or 0)
-        res["largest_dt_1pct_deterministic_" + m] = max([e["dt"] for e in good if e.get("within_1pct_det")] or [None], key=lambda x: x or 0)
-        res["largest_dt_within_spread_pre_peak_" + m] = max([e["dt"] for e in good if e.get("within_spread_pre")] or [None], key=lambda x: x or 0)
+        res["largest_dt_1pct_pre_peak_" + m] = largest(good, "within_1pct_pre")
+        res["largest_dt_within_spread_post_peak_" + m] = largest(good, "within_spread_post")
+        res["largest_dt_1pct_deterministic_" + m] = largest(good, "within_1pct_det")
+        res["largest_dt_within_spread_pre_peak_" + m] = largest(good, "within_spread_pre")
         # the answer: deterministic 1 % in the early window and within the ensemble spread before and after the peak,
         # for this dt and every smaller one of the sweep
         ok_all, best = True, None
@@ -235,9 +230,8 @@ def run(cfg, log=print, jobs=1):
             if ok_all:
                 best = e["dt"]
         res["largest_dt_all_smaller_pass_" + m] = best
-        res["largest_dt_both_" + m] = max([e["dt"] for e in good if e.get("within_1pct_det") and e.get("within_spread_pre")
-                                           and e.get("within_spread_post")] or [None], key=lambda x: x or 0)
-        res["largest_stable_dt_" + m] = max([e["dt"] for e in good] or [None], key=lambda x: x or 0)
+        res["largest_dt_both_" + m] = largest(good, "within_1pct_det", "within_spread_pre", "within_spread_post")
+        res["largest_stable_dt_" + m] = largest(good)
         res["first_failed_dt_" + m] = fail[0]["dt"] if fail else None
         res["first_failure_" + m] = fail[0]["error"] if fail else None
     # speed-up at the chosen dt against the paper's 1e-6 (literal), measured cpu time
@@ -258,9 +252,9 @@ def run(cfg, log=print, jobs=1):
 
 
 def plot(res, path):
-    from benchlib import plt
-    p = plt()
-    fig, axs = p.subplots(1, 2, figsize=(10, 4))
+    """CPU time against the ensemble distance before and after the peak, per
+    dashpot mode, the skins, the Pareto front and the ensemble's spread"""
+    fig, axs = figure(1, 2, figsize=(10, 4))
     for ax, key, lab, sp in ((axs[0], "pre_peak_D", "before the peak: RMS (r - ensemble mean)", res["ensemble_pre_peak_spread_D"]),
                              (axs[1], "post_peak_D", "after the peak: RMS (r - ensemble mean)", res["ensemble_post_peak_spread_D"])):
         for m, mk in (("stable", "o"), ("literal", "s")):
@@ -286,13 +280,12 @@ def plot(res, path):
         res["prepared_sample"].split("/")[-1], res["strain_max"], res["eps_peak"], res["dt_ref"],
         ", the reference and ensemble with tshare %g" % res["tshare_stable"] if res.get("tshare_stable", 1) != 1 else ""),
         fontsize=9)
-    fig.tight_layout(); fig.savefig(path, dpi=110)
+    save(fig, path)
 
 
 def plot_curves(res, prep, path):
-    from benchlib import plt
-    p = plt()
-    fig, ax = p.subplots(figsize=(7, 4))
+    """sigma/sigma0 of the reference ensemble and of the sweep at 1, 2, 4 us"""
+    fig, ax = figure(figsize=(7, 4))
     for e in res["ensemble"]:
         c = np.loadtxt(os.path.join(prep, "curve." + "acc." + e["tag"]))
         ax.plot(c[:, 1], c[:, 3], color="grey", lw=0.7)
@@ -307,4 +300,39 @@ def plot_curves(res, prep, path):
     ax.set_xlabel("axial strain"); ax.set_ylabel("sigma / sigma0")
     ax.set_title("grey: reference ensemble (dt %g s)" % res["dt_ref"], fontsize=9)
     ax.legend(fontsize=7)
-    fig.tight_layout(); fig.savefig(path, dpi=110)
+    save(fig, path)
+
+
+def summary(r):
+    """the summary rows of run_all.py"""
+    rows = []
+    for m in ("stable", "literal"):
+        v = {k[:-len(m) - 1]: x for k, x in r.items() if k.endswith("_" + m)}
+        rows += [("accuracy %s: largest dt, 1 %% deterministic (strain <= %g)" % (m, r["eps_det"]),
+                  str(v["largest_dt_1pct_deterministic"]), ""),
+                 ("accuracy %s: largest dt within the ensemble spread before / after the peak" % m, "%s / %s" % (
+                     v["largest_dt_within_spread_pre_peak"], v["largest_dt_within_spread_post_peak"]), ""),
+                 ("accuracy %s: largest dt passing all three / with all smaller" % m, "%s / %s" % (
+                     v["largest_dt_both"], v["largest_dt_all_smaller_pass"]), ">= 2e-6" if m == "stable" else "paper 1e-6"),
+                 ("accuracy %s: largest dt that ran / first that failed" % m,
+                  "%s / %s" % (v["largest_stable_dt"], v["first_failed_dt"]), "")]
+    fl = r["ensemble_pre_peak_floor_rms"]
+    rows += [("accuracy: pre-peak RMS r/r_ref-1 of the ensemble members (chaos floor)",
+              "%.3g..%.3g" % (min(fl), max(fl)) if fl else "-", "1 % (brief)"),
+             ("accuracy: peak strain / ensemble spread D before, after", "%.4f / %.3g, %.3g" % (
+                 r["eps_peak"], r["ensemble_pre_peak_spread_D"], r["ensemble_post_peak_spread_D"]), "")]
+    return rows + [("accuracy: stable dt %s vs literal 1e-6: CPU speed-up (steps)" % dt,
+                    "%.2f (%.2f)" % (x["cpu"], x["steps"]), "")
+                   for dt, x in r.get("speedup_vs_paper_literal_1e-6", {}).items() if dt in ("2e-06", "3e-06")]
+
+
+def bench(cfg, meta):
+    """run (cfg["jobs"] compressions at a time), write the JSON and the two
+    plots (suffix cfg["sfx"] + cfg["tsfx"]); returns the summary rows"""
+    sfx = cfg["sfx"] + cfg["tsfx"]
+    r = run(cfg, jobs=cfg["jobs"])
+    r.update(meta)
+    write_json("accuracy%s.json" % sfx, r)
+    plot(r, os.path.join(RESULTS, "accuracy%s.png" % sfx))
+    plot_curves(r, os.path.join(ROOT, r["prepared_sample"]), os.path.join(RESULTS, "accuracy_curves%s.png" % sfx))
+    return summary(r)

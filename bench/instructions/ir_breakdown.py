@@ -13,7 +13,7 @@ Cases (each a separate valgrind run, a few minutes in all):
            compute per neighbour pair and per contact-step
   platen   bench/platen/in.platen_cost (2,685 grains, 300 steps each of
            platens + cylinder, platens, none), the cylinder as fix wall/gran
-           zcylinder and as fix platen zcylinder: Ir per step of the platens
+           zcylinder and as fix platen/zcylinder: Ir per step of the platens
            and of the cylinder (inclusive of the granular model) in % of a step
   scene    examples/triaxial demo run (c) for 0.2 % strain from its
            preparation (examples/triaxial/out-demo/prep.restart must exist:
@@ -29,13 +29,15 @@ Cases (each a separate valgrind run, a few minutes in all):
            the hard cylinder (A), the cylinder both ways
 Writes bench/results/instructions.json.
 """
-import argparse, json, os, re, shutil, subprocess, sys, tempfile
+import json, os, re, shutil, subprocess, sys, tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import BUILD, ROOT, commit, machine  # noqa: E402
+from benchlib import (BENCH, BUILD, RESULTS, ROOT, arguments, carve, lmp_command, packing, stamp,  # noqa: E402
+                      write_json)
 
 
 def annotate(out, inclusive):
+    """total Ir and Ir per function of a callgrind output (callgrind_annotate)"""
     ann = subprocess.run(["callgrind_annotate", "--threshold=100",
                           "--inclusive=" + ("yes" if inclusive else "no"), out],
                          capture_output=True, text=True, check=True).stdout
@@ -61,21 +63,23 @@ def callgrind(cmd, cwd, inclusive=False, both=False):
     subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + cmd,
                    cwd=cwd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     total, fns = annotate(out, False)
-    if both:
-        incl = annotate(out, True)[1]
-        os.remove(out)
-        return total, fns, incl
-    if inclusive:
-        fns = annotate(out, True)[1]
+    incl = annotate(out, True)[1] if both or inclusive else None
     os.remove(out)
-    return total, fns
+    return (total, fns, incl) if both else (total, incl if inclusive else fns)
 
 
 def pick(fns, *keys):
+    """the Ir of the functions whose names contain one of keys"""
     return sum(v for k, v in fns.items() if any(s in k for s in keys))
 
 
+def parts(fns, groups):
+    """{label: pick(fns, *keys)} of groups [(label, keys)]"""
+    return {label: pick(fns, *keys) for label, keys in groups}
+
+
 def log_value(log, pattern):
+    """the last match of pattern in the log, as a float (None: no match)"""
     m = re.findall(pattern, open(log).read())
     return float(m[-1]) if m else None
 
@@ -91,16 +95,14 @@ def copy_prepared(prep, prefix):
 
 def platen_case(lmp, grains, ztop, R, nsteps, tag):
     """bench/platen/in.platen_cost (nsteps each of platens + cylinder, platens,
-    none), the cylinder as fix wall/gran zcylinder and as fix platen zcylinder:
+    none), the cylinder as fix wall/gran zcylinder and as fix platen/zcylinder:
     inclusive Ir per step of the two platens and of the cylinder, in % of the
     integration's Ir per step (Verlet::run over the 3 nsteps steps)"""
     pp, plat = {}, None
     for variant in ("wall", "platen"):
         log = os.path.join(BUILD, "log.ir.platen.%s.%s" % (tag, variant))
-        _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "platen", "in.platen_cost"),
-                            "-var", "grains", grains, "-var", "ztop", ztop, "-var", "R", R,
-                            "-var", "nsteps", str(nsteps), "-var", "nrep", "1", "-var", "cyl", variant,
-                            "-log", log, "-screen", "none"], BUILD, inclusive=True)
+        _, fns = callgrind(lmp_command(os.path.join(BENCH, "platen", "in.platen_cost"), log, dict(
+            grains=grains, ztop=ztop, R=R, nsteps=nsteps, nrep=1, cyl=variant), lmp=lmp), BUILD, inclusive=True)
         step = pick(fns, "Verlet::run") / (3.0 * nsteps)
         if variant == "wall":
             # the platens run in 2 nsteps steps (W2, W1), the cylinder in nsteps (W2)
@@ -116,9 +118,21 @@ def platen_case(lmp, grains, ztop, R, nsteps, tag):
     return pp
 
 
+# the parts of the relaxed membrane case and of the demo scene: (label, function names)
+RELAXED_PARTS = [("pair", ("PairGranFazekasHistory::",)), ("bond membrane", ("BondMembrane::",)),
+                 ("fix membrane/pressure", ("FixMembranePressure::",)), ("fix platen (all)", ("FixPlaten::",)),
+                 ("fix nve (nodes)", ("FixNVE::",)), ("fix nve/sphere", ("FixNVESphere::",)),
+                 ("neighbor", ("NPair", "Neighbor::")), ("comm", ("CommBrick::", "AtomVec")),
+                 ("memset (force clear, ...)", ("memset",))]
+SCENE_PARTS = [("pair gran/fazekas/history", ("PairGranFazekasHistory::",)), ("bond membrane", ("BondMembrane::",)),
+               ("fix membrane/pressure", ("FixMembranePressure::",)), ("fix platen (2)", ("FixPlaten::",)),
+               ("fix nve/sphere (grains)", ("FixNVESphere::",)), ("fix nve (nodes)", ("FixNVE::",)),
+               ("fix move + atom-style variables (sealed rings, outputs)", ("FixMove::", "Variable::")),
+               ("neighbor lists", ("NPair", "Neighbor::")), ("memset (force clear, ...)", ("memset",))]
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--lmp", default=os.environ.get("LMP", os.path.join(ROOT, "build", "lmp")))
+    ap = arguments(__doc__, lmp=True)
     ap.add_argument("--cases", default="contact,platen,scene",
                     help="comma list of contact, platen, platen_paper, scene, membrane, membrane_relaxed (the paper-scale "
                          "membrane case takes about 30 min under valgrind)")
@@ -126,20 +140,18 @@ def main():
     cases = a.cases.split(",")
     lmp = os.path.abspath(a.lmp)
     os.makedirs(BUILD, exist_ok=True)
-    out = os.path.join(ROOT, "bench", "results", "instructions.json")
+    out = os.path.join(RESULTS, "instructions.json")
     # results of cases not run this time are kept from the file
     res = json.load(open(out)) if os.path.exists(out) else {}
     res.update({"what": "valgrind callgrind instruction counts (Ir), deterministic", "lmp": lmp})
 
-    import run_all
     # --- contact: same packing, same steps, two pair styles
-    data, _ = run_all.packing("box", 3375) if "contact" in cases else (None, None)
+    data = packing(3375) if "contact" in cases else None
     inp = os.path.join(HERE, "in.contact_ir")
     c = {}
     for ps in ("faz", "hz") if "contact" in cases else ():
         log = os.path.join(BUILD, "log.ir.contact." + ps)
-        total, fns = callgrind([lmp, "-in", inp, "-var", "ps", ps, "-var", "data", data,
-                                "-log", log, "-screen", "none"], BUILD)
+        total, fns = callgrind(lmp_command(inp, log, dict(ps=ps, data=data), lmp=lmp), BUILD)
         pair = pick(fns, "PairGranFazekasHistory::compute" if ps == "faz"
                     else "PairGranHertzHistory::compute")
         npairs = log_value(log, r"Total # of neighbors = (\d+)")
@@ -154,7 +166,7 @@ def main():
 
     # --- platens and cylinder, at 1/8 of the paper's scale and at its scale
     if "platen" in cases:
-        cyl = run_all.carve(3375, 5.25e-3, 23e-3)[0]
+        cyl = carve(3375, 5.25e-3, 23e-3)[0]
         res["platen"] = platen_case(lmp, cyl, "0.023", "0.00525", 300, "quick")
         res["platen"]["grains"] = 2685
     grains = os.path.join(BUILD, "data.cylcut.27000.R0.0105.H0.046")
@@ -166,7 +178,7 @@ def main():
         if case in cases and key in res:
             pp = res[key]
             print("platen (%s): two platens %.2f %% of a step; cylinder: fix wall/gran %.2f %%, "
-                  "fix platen zcylinder %.2f %%" % (label, pp["platens_percent_of_step"],
+                  "fix platen/zcylinder %.2f %%" % (label, pp["platens_percent_of_step"],
                                                    pp["cylinder_wall_percent_of_step"],
                                                    pp["cylinder_platen_percent_of_step"]))
 
@@ -181,50 +193,36 @@ def main():
         for label, variant, cylv in (("A_wall", "A", "wall"), ("A_platen", "A", "platen"),
                                      ("B", "B", "wall")):
             log = os.path.join(BUILD, "log.ir.membrane." + label)
-            _, fns = callgrind([lmp, "-in", os.path.join(ROOT, "bench", "membrane", "in.membrane_cost"),
-                                "-var", "variant", variant, "-var", "cyl", cylv, "-var", "grains", grains,
-                                "-var", "hgrains", grains + ".hybrid", "-var", "mem", mem,
-                                "-var", "ztop", "0.046", "-var", "R", "0.0105", "-var", "nwarm", "100",
-                                "-var", "nsteps", "200", "-log", log, "-screen", "none"], BUILD,
-                               inclusive=True)
+            _, fns = callgrind(lmp_command(os.path.join(BENCH, "membrane", "in.membrane_cost"), log, dict(
+                variant=variant, cyl=cylv, grains=grains, hgrains=grains + ".hybrid", mem=mem, ztop="0.046",
+                R="0.0105", nwarm=100, nsteps=200), lmp=lmp), BUILD, inclusive=True)
             m[label] = pick(fns, "Verlet::run")
         res["membrane_paper_scale"] = {
             "run_Ir": m,
             "B_on_top_of_A_wall_percent": round(100 * (m["B"] / m["A_wall"] - 1), 1),
             "B_on_top_of_A_platen_cylinder_percent": round(100 * (m["B"] / m["A_platen"] - 1), 1)}
         print("membrane (paper scale): B on top of A = %+.1f %% (cylinder fix wall/gran), %+.1f %% "
-              "(cylinder fix platen zcylinder)" % (res["membrane_paper_scale"]["B_on_top_of_A_wall_percent"],
+              "(cylinder fix platen/zcylinder)" % (res["membrane_paper_scale"]["B_on_top_of_A_wall_percent"],
                                                  res["membrane_paper_scale"]["B_on_top_of_A_platen_cylinder_percent"]))
 
     # --- the membrane's cost on a prepared (relaxed) sample of the paper's
     # scale (examples/triaxial/out-paper/prep.restart, written by in.prepare):
     # Ir of the integration (Verlet::run, nwarm + nsteps) of B (as in.run:
     # membrane, pressure, sealed rings) against A (the nodes deleted, the
-    # grains in the hard cylinder fix platen zcylinder), same state, same run
+    # grains in the hard cylinder fix platen/zcylinder), same state, same run
     prep = os.path.join(ROOT, "examples", "triaxial", "out-paper")
     if "membrane_relaxed" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
         tmp = copy_prepared(prep, "ir.relaxed.")
-        m, builds, parts = {}, {}, {}
+        m, builds, extra = {}, {}, {}
         for variant in ("A", "B"):
             log = os.path.join(tmp, "log." + variant)
-            _, fns, incl = callgrind([lmp, "-var", "prep", tmp, "-var", "scale", "paper", "-var",
-                                      "variant", variant, "-var", "nwarm", "50", "-var", "nsteps", "200",
-                                      "-var", "skin", "0.2e-3",    # as measured (in.run: 0.1e-3)
-                                      "-in", os.path.join(ROOT, "bench", "membrane",
-                                                          "in.membrane_relaxed"),
-                                      "-log", log, "-screen", "none"],
-                                     os.path.join(ROOT, "examples", "triaxial"), both=True)
+            _, fns, incl = callgrind(lmp_command(os.path.join(BENCH, "membrane", "in.membrane_relaxed"), log, dict(
+                prep=tmp, scale="paper", variant=variant, nwarm=50, nsteps=200,
+                skin="0.2e-3"), lmp=lmp),    # skin as measured (in.run: 0.1e-3)
+                os.path.join(ROOT, "examples", "triaxial"), both=True)
             m[variant] = pick(incl, "Verlet::run")
             builds[variant] = int(log_value(log, r"Neighbor list builds = (\d+)"))
-            parts[variant] = {"pair": pick(fns, "PairGranFazekasHistory::"),
-                              "bond membrane": pick(fns, "BondMembrane::"),
-                              "fix membrane/pressure": pick(fns, "FixMembranePressure::"),
-                              "fix platen (all)": pick(fns, "FixPlaten::"),
-                              "fix nve (nodes)": pick(fns, "FixNVE::"),
-                              "fix nve/sphere": pick(fns, "FixNVESphere::"),
-                              "neighbor": pick(fns, "NPair", "Neighbor::"),
-                              "comm": pick(fns, "CommBrick::", "AtomVec"),
-                              "memset (force clear, ...)": pick(fns, "memset")}
+            extra[variant] = parts(fns, RELAXED_PARTS)
         shutil.rmtree(tmp)
         res["membrane_relaxed_paper_scale"] = {
             "state": "examples/triaxial/out-paper/prep.restart (27,000 grains, 14,904 nodes)",
@@ -232,8 +230,8 @@ def main():
             "neighbor_builds_last_200_steps": builds,
             "B_on_top_of_A_percent": round(100 * (m["B"] / m["A"] - 1), 1),
             # what B adds (exclusive Ir of each part, setup included), in % of A's integration
-            "extra_percent_of_A": {k: round(100 * (parts["B"][k] - parts["A"][k]) / m["A"], 1)
-                                   for k in parts["B"]}}
+            "extra_percent_of_A": {k: round(100 * (extra["B"][k] - extra["A"][k]) / m["A"], 1)
+                                   for k in extra["B"]}}
         print("membrane (relaxed paper-scale sample): B on top of A = %+.1f %%, neighbour builds "
               "in 200 steps A %d, B %d; what B adds (%% of A): %s" % (
                   res["membrane_relaxed_paper_scale"]["B_on_top_of_A_percent"], builds["A"], builds["B"],
@@ -243,31 +241,17 @@ def main():
     prep = os.path.join(ROOT, "examples", "triaxial", "out-demo")
     if "scene" in cases and os.path.exists(os.path.join(prep, "prep.restart")):
         tmp = copy_prepared(prep, "ir.scene.")
-        total, fns = callgrind([lmp, "-var", "scale", "demo", "-var", "run", "c", "-var", "out", tmp,
-                                "-var", "dstrain", "0.002", "-var", "strain_max", "0.002",
-                                "-in", "in.run", "-log", os.path.join(tmp, "log"), "-screen", "none"],
-                               os.path.join(ROOT, "examples", "triaxial"))
+        total, fns = callgrind(lmp_command("in.run", os.path.join(tmp, "log"), dict(
+            scale="demo", run="c", out=tmp, dstrain="0.002", strain_max="0.002"), lmp=lmp),
+            os.path.join(ROOT, "examples", "triaxial"))
         shutil.rmtree(tmp)
-        parts = {"pair gran/fazekas/history": pick(fns, "PairGranFazekasHistory::"),
-                 "bond membrane": pick(fns, "BondMembrane::"),
-                 "fix membrane/pressure": pick(fns, "FixMembranePressure::"),
-                 "fix platen (2)": pick(fns, "FixPlaten::"),
-                 "fix nve/sphere (grains)": pick(fns, "FixNVESphere::"),
-                 "fix nve (nodes)": pick(fns, "FixNVE::"),
-                 "fix move + atom-style variables (sealed rings, outputs)":
-                     pick(fns, "FixMove::", "Variable::"),
-                 "neighbor lists": pick(fns, "NPair", "Neighbor::"),
-                 "memset (force clear, ...)": pick(fns, "memset")}
-        res["scene_demo_run_c"] = {"total_Ir": total,
-                                   "percent": {k: round(100 * v / total, 2) for k, v in parts.items()}}
+        res["scene_demo_run_c"] = {"total_Ir": total, "percent": {
+            k: round(100 * v / total, 2) for k, v in parts(fns, SCENE_PARTS).items()}}
         for k, v in res["scene_demo_run_c"]["percent"].items():
             print("scene: %-58s %6.2f %%" % (k, v))
-    res["commit"] = commit()
-    res["machine"] = machine()
-    res["command"] = ("/usr/bin/python3 bench/instructions/ir_breakdown.py --lmp " +
-                      os.path.relpath(lmp, ROOT) + " --cases " + a.cases)
-    json.dump(res, open(out, "w"), indent=1)
-    print("wrote", out)
+    res.update(stamp(command="/usr/bin/python3 bench/instructions/ir_breakdown.py --lmp " +
+                     os.path.relpath(lmp, ROOT) + " --cases " + a.cases))
+    print("wrote", write_json("instructions.json", res))
 
 
 if __name__ == "__main__":

@@ -1,64 +1,47 @@
 #!/usr/bin/python3
 """Random sequential placement of N grains (Gaussian diameters, mean 0.9 mm,
 sd 0.025 mm, cut at +-4 sd) shrunk by a factor s0, in a periodic cube
-(geom box, volume fraction 0.64 once grown back to full size) or in a
-cylinder of radius R and height H (geom cyl).  Writes a LAMMPS data file
-(atom_style sphere) that bench/packing/in.pack grows into a dense packing.
-usage: seed_positions.py box|cyl N out [R H]"""
+(volume fraction 0.64 once grown back to full size).  Writes a LAMMPS data
+file (atom_style sphere) that bench/packing/in.pack grows into a dense packing.
+usage: seed_positions.py box N out"""
 import sys
 import numpy as np
 
+if len(sys.argv) != 4 or sys.argv[1] != "box":
+    sys.exit(__doc__)
 geom, N, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 rng = np.random.default_rng(4711)
 dmean, dsd, rho = 0.9e-3, 0.025e-3, 7500.0
 d = dmean + dsd * np.clip(rng.standard_normal(N), -4, 4)
 s0 = 0.70
 ds = s0 * d
-if geom == "box":
-    L = (N * np.pi / 6 * np.mean(d**3) / 0.64) ** (1 / 3)
-    lo = np.array([0.0, 0.0, 0.0]); hi = np.array([L, L, L]); per = True
-else:
-    R, H = float(sys.argv[4]), float(sys.argv[5])
-    lo = np.array([-R - 1e-3, -R - 1e-3, -1e-3]); hi = np.array([R + 1e-3, R + 1e-3, 1.3 * H])
-    per = False
+L = (N * np.pi / 6 * np.mean(d**3) / 0.64) ** (1 / 3)
+lo = np.array([0.0, 0.0, 0.0]); hi = np.array([L, L, L])
 cell = ds.max()
 ncell = np.maximum(((hi - lo) / cell).astype(int), 1)
 csize = (hi - lo) / ncell
 grid = {}
 pos = np.zeros((N, 3))
-placed = 0
+
+
+def free(k, p, c):
+    """no placed grain overlaps grain k at p (cell c) in the 27 cells around it"""
+    for dc in np.ndindex(3, 3, 3):
+        for j in grid.get(tuple((c + np.array(dc) - 1) % ncell), ()):
+            dd = p - pos[j]
+            dd -= np.round(dd / (hi - lo)) * (hi - lo)
+            if dd @ dd < (0.5 * (ds[k] + ds[j])) ** 2:
+                return False
+    return True
+
+
 for k in range(N):
     for tries in range(100000):
-        if per:
-            p = lo + rng.random(3) * (hi - lo)
-        else:
-            rad = 0.5 * ds[k]
-            while True:
-                xy = (rng.random(2) * 2 - 1) * (R - rad)
-                if xy @ xy <= (R - rad) ** 2:
-                    break
-            p = np.array([xy[0], xy[1], rad + rng.random() * (H - 2 * rad)])
+        p = lo + rng.random(3) * (hi - lo)
         c = ((p - lo) / csize).astype(int)
-        ok = True
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                for dz in (-1, 0, 1):
-                    cc = c + (dx, dy, dz)
-                    if per:
-                        cc = cc % ncell
-                    for j in grid.get(tuple(cc), ()):
-                        dd = p - pos[j]
-                        if per:
-                            dd -= np.round(dd / (hi - lo)) * (hi - lo)
-                        if dd @ dd < (0.5 * (ds[k] + ds[j])) ** 2:
-                            ok = False
-                            break
-                    if not ok: break
-                if not ok: break
-            if not ok: break
-        if ok:
+        if free(k, p, c):
             pos[k] = p
-            grid.setdefault(tuple(c % ncell if per else c), []).append(k)
+            grid.setdefault(tuple(c % ncell), []).append(k)
             break
     else:
         sys.exit("could not place grain %d" % k)

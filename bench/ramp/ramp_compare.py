@@ -2,7 +2,7 @@
 """Compares the starts of runs (a) and (c) for each ramp length of
 bench/ramp/ramp_sweep.sh:
 
-    /usr/bin/python3 bench/ramp/ramp_compare.py OUTDIR [--json PATH]
+    /usr/bin/python3 bench/ramp/ramp_compare.py OUTDIR
 
 For each OUTDIR/ramp<R>/ and OUTDIR/affine/ (in.run's default start, the
 velocity field of a uniform compression, listed as ramp "affine") with
@@ -13,28 +13,25 @@ strain from 0.05 % to the strain reached (curves smoothed over 0.05 %) the
 largest and the rms |c - a|, against the noise of one curve (rms of a
 minus its 0.2 % running mean, from 0.4 % strain on, where the mean rise is
 slow).  Writes OUTDIR/ramp.json and ramp.png."""
-import argparse
 import glob
-import json
 import os
 import re
 import sys
 
 import numpy as np
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../tools"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [os.path.dirname(HERE), os.path.join(HERE, "..", "..", "tools")]
 import triaxial_analysis as ta  # noqa: E402
+from benchlib import arguments, figure, save, write_json  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = arguments(__doc__)
     ap.add_argument("outdir")
     a = ap.parse_args()
     res = {}
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    fig, ax = figure(figsize=(6.5, 4.5))
     dirs = sorted((d for d in glob.glob(os.path.join(a.outdir, "ramp*"))
                    if os.path.isdir(d) and re.fullmatch(r"ramp[0-9.e-]+", os.path.basename(d))),
                   key=lambda d: float(re.sub("^ramp", "", os.path.basename(d))))
@@ -73,10 +70,8 @@ def main():
     ax.set_xlabel("axial strain")
     ax.set_ylabel(r"$\sigma/\sigma_0$")
     ax.legend(fontsize=6, ncol=2)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.outdir, "ramp.png"), dpi=120)
-    with open(os.path.join(a.outdir, "ramp.json"), "w") as f:
-        json.dump(res, f, indent=1)
+    save(fig, os.path.join(a.outdir, "ramp.png"), dpi=120)
+    write_json("ramp.json", res, a.outdir)
 
 
 if __name__ == "__main__":

@@ -38,21 +38,24 @@ import os, shutil, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import BUILD, ROOT, interleaved, lammps, parse_runs, stats  # noqa: E402
+from benchlib import (BENCH, BUILD, RESULTS, ROOT, SECTIONS, atoms, breakdown, carve, figure, fmt,  # noqa: E402
+                      hybrid, lammps, membrane_data, parse_runs, read_vars, repeat, save, shown, stacked,
+                      stats, write_json)
 
-CONFIGS = [("1 rank", dict(np=1, nthreads=1, extra=None)),
-           ("2 ranks", dict(np=2, nthreads=1, extra=None)),
-           ("1 rank x 2 threads", dict(np=1, nthreads=2, extra=["-sf", "omp", "-pk", "omp", "2"]))]
-SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
+CONFIGS = {"1 rank": dict(np=1, nthreads=1, extra=None),
+           "2 ranks": dict(np=2, nthreads=1, extra=None),
+           "1 rank x 2 threads": dict(np=1, nthreads=2, extra=["-sf", "omp", "-pk", "omp", "2"])}
+SYNTHETIC = (27000, 10.5e-3, 46e-3)    # the synthetic scene's packing, R, H: the paper's size
 
 
 def run(cfg, data, hdata, mem, ztop, R, log=print):
+    """the synthetic scene (in.membrane_cost variant B) in every configuration"""
     def one(name, kw, rep):
         lg = os.path.join(BUILD, "log.scaling.%s.%d" % (name.replace(" ", "_"), rep))
-        cmd, _ = lammps(os.path.join(os.path.dirname(HERE), "membrane", "in.membrane_cost"), lg, variables={
+        cmd, _ = lammps(os.path.join(BENCH, "membrane", "in.membrane_cost"), lg, variables={
             "variant": "B", "grains": data, "hgrains": hdata, "mem": mem, "ztop": ztop, "R": R,
             "nwarm": cfg["sc_warm"], "nsteps": cfg["sc_steps"]}, **kw)
-        return ("cd bench/build && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") + cmd,
+        return (shown("bench/build", cmd, omp=2 if kw["nthreads"] > 1 else None),
                 [x for x in parse_runs(lg) if x["label"] == "B"][0])
 
     runs, cmds = interleave(cfg, one, log)
@@ -62,17 +65,14 @@ def run(cfg, data, hdata, mem, ztop, R, log=print):
 
 
 def interleave(cfg, one, log):
-    """sc_reps repetitions of every configuration, the order reversed every
-    other repetition; one(name, kw, rep) -> (command, parsed run).  Returns
-    the runs per configuration and the last command of each"""
-    runs = {c: [] for c, _ in CONFIGS}
-    cmds = {}
-    for rep, (name, kw) in interleaved(CONFIGS, cfg["sc_reps"]):
-        cmds[name], r = one(name, kw, rep)
-        runs[name].append(r)
+    """sc_reps interleaved repetitions of every configuration; one(name, kw,
+    rep) -> (command, parsed run), each logged"""
+    def logged(name, rep):
+        cmd, r = one(name, CONFIGS[name], rep)
         log("  %-20s rep %d: loop %.2f s for %d steps (%.0f%% CPU)" % (name, rep, r["loop"], r["steps"],
                                                                          r.get("cpu_percent", 0)))
-    return runs, cmds
+        return cmd, r
+    return repeat(list(CONFIGS), cfg["sc_reps"], logged)
 
 
 def summarize(runs, cfg):
@@ -81,28 +81,17 @@ def summarize(runs, cfg):
     one = runs["1 rank"]
     res = {"atoms": one[0]["atoms"], "steps": one[0]["steps"], "repetitions": cfg["sc_reps"],
            "definitions": __doc__, "configs": {}}
-    for name, _ in CONFIGS:
+    for name in CONFIGS:
         rs = runs[name]
+        loop, bd = stats([r["loop"] for r in rs]), breakdown(rs)
         res["configs"][name] = {
-            "loop_s": stats([r["loop"] for r in rs]),
+            "loop_s": loop,
             "ms_per_step": stats([1e3 * r["loop"] / r["steps"] for r in rs]),
             "speedup_vs_1rank": stats([o["loop"] / r["loop"] for o, r in zip(one, rs)]),
             "cpu_percent": [r.get("cpu_percent") for r in rs],
-            "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs]) for k in SECTIONS},
-            "breakdown_percent": {k: 100 * stats([r["sections"].get(k, 0.0) for r in rs])["median"] /
-                                  stats([r["loop"] for r in rs])["median"] for k in SECTIONS}}
+            "breakdown_s": bd,
+            "breakdown_percent": {k: 100 * bd[k]["median"] / loop["median"] for k in SECTIONS}}
     return res
-
-
-def prepared_vars(prepared):
-    """the variables in.prepare wrote (prep.vars) as a dict of floats"""
-    out = {}
-    with open(os.path.join(prepared, "prep.vars")) as f:
-        for line in f:
-            w = line.split()
-            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
-                out[w[1]] = float(w[3])
-    return out
 
 
 def run_scene(cfg, prepared, log=print):
@@ -110,8 +99,8 @@ def run_scene(cfg, prepared, log=print):
     fix balance) from a prepared paper-scale sample (PREPARED/prep.restart,
     PREPARED/prep.vars), at dt sc_dt, in segments of sc_steps steps: one
     segment of warm-up, one timed; the same configurations, interleaved"""
-    tri = os.path.join(os.path.dirname(os.path.dirname(HERE)), "examples", "triaxial")
-    pv = prepared_vars(prepared)
+    tri = os.path.join(ROOT, "examples", "triaxial")
+    pv = {k: float(v) for k, v in read_vars(os.path.join(prepared, "prep.vars")).items()}
     dt, u0 = cfg["sc_dt"], 1e-2
     dstrain = cfg["sc_steps"] * u0 * dt / pv["H0"]
     def one(name, kw, rep):
@@ -127,8 +116,7 @@ def run_scene(cfg, prepared, log=print):
             "strain_max": "%.10g" % (2 * dstrain), "dump_every": 1000}, **kw)
         r = parse_runs(lg)[-1]
         shutil.rmtree(out)
-        return ("cd examples/triaxial && " + ("OMP_NUM_THREADS=2 " if kw["nthreads"] > 1 else "") +
-                cmd.replace(ROOT + "/", ""), r)
+        return shown("examples/triaxial", cmd, ROOT + "/", omp=2 if kw["nthreads"] > 1 else None), r
 
     runs, cmds = interleave(cfg, one, log)
     res = summarize(runs, cfg)
@@ -181,17 +169,13 @@ def project(res, modify_factor, prep_steps, dts=(1e-6, 2e-6, 3e-6), e2=0.9, ecl=
 
 
 def plot(res, path):
-    from benchlib import plt
-    p = plt()
-    fig, axs = p.subplots(1, 2, figsize=(10, 4))
+    """the breakdown of each configuration (the real scene's when measured) and the projection"""
+    fig, axs = figure(1, 2, figsize=(10, 4))
     src = res.get("scene") or res    # the real scene's breakdown when it was measured
     names = list(src["configs"])
-    bottom = [0.0] * len(names)
     ref = src["configs"]["1 rank"]["loop_s"]["median"]
-    for k in SECTIONS:
-        vals = [src["configs"][n]["breakdown_s"][k]["median"] / ref for n in names]
-        axs[0].bar(names, vals, bottom=bottom, label=k)
-        bottom = [b + v for b, v in zip(bottom, vals)]
+    stacked(axs[0], names, {n: {k: src["configs"][n]["breakdown_s"][k]["median"] / ref for k in SECTIONS}
+                            for n in names}, SECTIONS)
     axs[0].set_ylabel("time / 1-rank loop time (median)")
     axs[0].set_title("%s, %d atoms, %d steps: breakdown" % ("in.run" if src is not res else "synthetic scene",
                                                               src["atoms"], src["steps"]), fontsize=9)
@@ -209,4 +193,44 @@ def plot(res, path):
         axs[1].set_yscale("log"); axs[1].set_ylabel("projected hours")
         axs[1].set_title("projection (model in the JSON)", fontsize=9)
         axs[1].legend(fontsize=7)
-    fig.tight_layout(); fig.savefig(path, dpi=110)
+    save(fig, path)
+
+
+def bench(cfg, meta):
+    """the synthetic scene, the real one when cfg["paper_prep"] holds a prepared
+    sample (the projection then comes from it); writes the JSON and the plot,
+    returns the summary rows"""
+    N, R, H = SYNTHETIC
+    data, ztop = carve(N, R, H)
+    mem = membrane_data(R + 0.5e-3, ztop, atoms(data))
+    r = run(cfg, data, hybrid(data), mem, ztop, R)
+    prep_steps = 4 * 98000
+    r["projection"] = project(r, 1.0, prep_steps)
+    pp = cfg["paper_prep"]
+    if all(os.path.isfile(os.path.join(pp, f)) for f in ("prep.restart", "prep.vars")):
+        print("scaling benchmark: the real scene, in.run from %s ..." % pp, flush=True)
+        sc = run_scene(cfg, pp)
+        sc["projection"] = project(sc, 1.0, sc["prep_steps_at_1e-6"] or prep_steps, H0=sc["H0_m"])
+        r["scene"] = sc
+        r["projection_synthetic"] = r["projection"]
+        r["projection"] = sc["projection"]
+        r["projection_from"] = "scene: " + sc["scene"]
+    else:
+        r["projection_from"] = "the synthetic scene (no prepared paper-scale sample in %s)" % pp
+    r.update(meta)
+    write_json("scaling%s.json" % cfg["sfx"], r)
+    plot(r, os.path.join(RESULTS, "scaling%s.png" % cfg["sfx"]))
+    rows = []
+    for lab, rr in (("synthetic", r), ("in.run", r.get("scene"))):
+        for n, v in (rr or {}).get("configs", {}).items():
+            rows += [("scaling (%s): %s speed-up vs 1 rank (%d atoms)" % (lab, n, rr["atoms"]),
+                      fmt(v["speedup_vs_1rank"]), ""),
+                     ("scaling (%s): %s ms/step, Pair/Bond/Neigh/Comm/Modify %%" % (lab, n),
+                      "%.1f; " % v["ms_per_step"]["median"] +
+                      "/".join("%.0f" % v["breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Comm", "Modify")), "")]
+    rows.append(("scaling: projection from", r["projection_from"], ""))
+    for dt, t in r["projection"]["totals_h"].items():
+        rows.append(("scaling: projected a-d + preparation, dt %s (h): here 2 cores / cluster %d ranks"
+                     % (dt, r["projection"]["cluster_ranks"]),
+                     "%.1f / %.1f" % (t["here_2cores_h"], t["cluster_h"]), "<= 3 h here"))
+    return rows

@@ -16,7 +16,8 @@ import os, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import triaxial_scene as ts  # noqa: E402
-from benchlib import lammps, parse_runs, stats  # noqa: E402
+from benchlib import (BENCH, RESULTS, breakdown, figure, labelled, lammps, lmp_command, lmp_env,  # noqa: E402
+                      parse_runs, read_vars, save, shown, spread, stats, write_json)
 
 VARIANTS = [
     ("base", "the scene's settings", False),
@@ -37,19 +38,16 @@ VARIANTS = [
 
 
 def run(cfg, log=print):
+    """the settings in one process (in.skip) on the prepared sample; ratios to the base"""
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     lg = os.path.join(prep, "log.skip")
     cmd, _ = lammps(os.path.join(HERE, "in.skip"), lg, cwd=prep, variables=dict(
         ts.scene_vars(prep), nchunk=cfg["skip_chunk"], nround=cfg["skip_rounds"]))
-    runs = {}
-    for r in parse_runs(lg):
-        if r["label"]:
-            v, k = r["label"].split()
-            runs.setdefault(v, {})[int(k)] = r
+    runs = labelled(parse_runs(lg))
     ks = sorted(runs["base"])
     res = {"steps_per_chunk": cfg["skip_chunk"], "rounds": cfg["skip_rounds"], "dt": 1e-6,
            "atoms": runs["base"][ks[0]]["atoms"], "definitions": __doc__,
-           "command": "cd bench && " + cmd.replace(ts.ROOT + "/bench/", ""), "variants": {}}
+           "command": shown("bench", cmd, BENCH + "/"), "variants": {}}
     for name, what, phys in VARIANTS:
         rs = [runs[name][k] for k in ks]
         bs = [runs["base"][k] for k in ks]
@@ -61,8 +59,7 @@ def run(cfg, log=print):
             "ratio_of_sums_wall": sum(r["loop"] for r in rs) / sum(b["loop"] for b in bs),
             "neigh_builds": [r.get("neigh_builds") for r in rs],
             "pairs_in_list_mean": sum(r.get("neighbors", 0) for r in rs) / len(rs),
-            "breakdown_s": {k: stats([r["sections"].get(k, 0.0) for r in rs])
-                            for k in ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")}}
+            "breakdown_s": breakdown(rs)}
     b = res["variants"]["base"]["breakdown_s"]
     tot = res["variants"]["base"]["loop_s"]["median"]
     res["base_breakdown_percent"] = {k: 100 * b[k]["median"] / tot for k in b}
@@ -70,22 +67,19 @@ def run(cfg, log=print):
 
 
 def plot(res, path):
-    from benchlib import plt
-    p = plt()
+    """each variant's loop time / the base's, median [min, max]"""
     names = [n for n in res["variants"] if n != "base"]
-    fig, ax = p.subplots(figsize=(7, 4.5))
+    fig, ax = figure(figsize=(7, 4.5))
     y = range(len(names))
-    med = [res["variants"][n]["ratio_to_base_wall"]["median"] for n in names]
-    lo = [m - res["variants"][n]["ratio_to_base_wall"]["min"] for m, n in zip(med, names)]
-    hi = [res["variants"][n]["ratio_to_base_wall"]["max"] - m for m, n in zip(med, names)]
+    med, err = spread([res["variants"][n]["ratio_to_base_wall"] for n in names])
     cols = ["C3" if res["variants"][n]["changes_physics"] else "C0" for n in names]
-    ax.barh(list(y), [m - 1 for m in med], left=1, xerr=[lo, hi], color=cols, capsize=2)
+    ax.barh(list(y), [m - 1 for m in med], left=1, xerr=err, color=cols, capsize=2)
     ax.axvline(1, color="k", lw=0.8)
     ax.set_yticks(list(y)); ax.set_yticklabels(names, fontsize=8)
     ax.set_xlabel("loop time / base, same round (median [min,max]); red: changes the physics")
     ax.set_title("triaxial compression, demo sample, %d chunks of %d steps per variant, interleaved"
                  % (res["rounds"], res["steps_per_chunk"]), fontsize=9)
-    fig.tight_layout(); fig.savefig(path, dpi=110)
+    save(fig, path)
 
 
 GROUPS = [("pair gran/fazekas/history", ("PairGranFazekasHistory",)),
@@ -104,17 +98,15 @@ def profile(cfg, log=print):
     machine's load) of one base compression of the demo sample; shares of
     the samples grouped by component"""
     import shutil, subprocess
-    from benchlib import LMP, MPIENV
     if not shutil.which("perf"):
         return None
     prep = ts.prepared(cfg.get("scale", "demo"), cfg.get("sample_seed", 20051), log=log)
     data = os.path.join(prep, "perf.data")
-    H0 = float(open(os.path.join(prep, "prep.vars")).read().split("H0 equal")[1].split()[0])
-    smax = cfg["prof_steps"] * 1e-6 * 2e-2 / H0
+    smax = cfg["prof_steps"] * 1e-6 * 2e-2 / float(read_vars(os.path.join(prep, "prep.vars"))["H0"])
     sv = dict(ts.scene_vars(prep), strain_max=repr(smax), cname="curve.perf", label="perf")
-    cmd = ["perf", "record", "-F", "499", "-o", data, LMP, "-in", os.path.join(os.path.dirname(HERE), "accuracy", "in.compress"),
-           "-log", os.path.join(prep, "log.perf"), "-screen", "none"] + [a for k, x in sv.items() for a in ("-var", k, str(x))]
-    p = subprocess.run(cmd, cwd=prep, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1", **MPIENV))
+    cmd = ["perf", "record", "-F", "499", "-o", data] + lmp_command(
+        os.path.join(BENCH, "accuracy", "in.compress"), os.path.join(prep, "log.perf"), sv)
+    p = subprocess.run(cmd, cwd=prep, capture_output=True, text=True, env=lmp_env())
     if p.returncode != 0:
         return {"error": p.stderr[-500:]}
     rep = subprocess.run(["perf", "report", "-i", data, "--stdio", "--sort", "symbol"], capture_output=True, text=True).stdout
@@ -134,3 +126,23 @@ def profile(cfg, log=print):
             groups["kernel" if name.startswith("[k]") or "raw_spin" in name or "syscall" in name else "other"] += pct
     return {"command": " ".join(cmd[:5] + ["..."] + cmd[5:]), "steps": cfg["prof_steps"], "groups_percent": groups,
             "top_symbols_percent": syms[:25]}
+
+
+def bench(cfg, meta):
+    """run and profile, write the JSON and the plot; returns the summary rows"""
+    r = run(cfg)
+    r["profile"] = profile(cfg)
+    r.update(meta)
+    write_json("skip%s.json" % cfg["sfx"], r)
+    plot(r, os.path.join(RESULTS, "skip%s.png" % cfg["sfx"]))
+    rows = [("skip: perf profile of the base scene: %s (%%)" % g, "%.1f" % x, "")
+            for g, x in ((r["profile"] or {}).get("groups_percent") or {}).items()]
+    rows.append(("skip: base breakdown Pair/Bond/Neigh/Modify %",
+                 "/".join("%.0f" % r["base_breakdown_percent"][k] for k in ("Pair", "Bond", "Neigh", "Modify")), ""))
+    for n, v in r["variants"].items():
+        x = v["ratio_to_base_wall"]
+        rows.append(("skip: %s (loop time / base; pairs, rebuilds in %d x %d steps)" % (n, r["rounds"], r["steps_per_chunk"]),
+                     "%.3f [%.3f, %.3f]; %.0f, %d" % (x["median"], x["min"], x["max"], v["pairs_in_list_mean"],
+                                                     sum(v["neigh_builds"])),
+                     "changes physics" if v["changes_physics"] else ""))
+    return rows

@@ -23,14 +23,11 @@ import math, os, re, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-import benchlib  # noqa: E402
 import triaxial_scene as ts  # noqa: E402
+from benchlib import (BENCH, LMP, RESULTS, ROOT, figure, first_error, floats, lmp_env, read_vars,  # noqa: E402
+                      save, shown, write_json)
 
-P = {}
-for line in open(os.path.join(benchlib.ROOT, "potentials", "fazekas2005.params")):
-    w = line.split()
-    if len(w) >= 4 and w[0] == "variable":
-        P[w[1]] = float(w[3])
+P = {k: float(v) for k, v in read_vars(os.path.join(ROOT, "potentials", "fazekas2005.params")).items()}
 
 
 def estimates(F=4e-4):
@@ -62,32 +59,29 @@ def estimates(F=4e-4):
 
 
 def contact_run(kind, dt, tdamp, T=4e-3, F=4e-4):
+    """one persistent contact of kind at dt (in.contact_dt) and its verdict"""
     T = max(T, 400 * dt)
-    cmd = [benchlib.LMP, "-in", os.path.join(HERE, "in.contact_dt"), "-log", "none", "-echo", "none",
+    cmd = [LMP, "-in", os.path.join(HERE, "in.contact_dt"), "-log", "none", "-echo", "none",
            "-var", "kind", kind, "-var", "dt", repr(dt), "-var", "tdamp", tdamp, "-var", "T", repr(T),
-           "-var", "F", repr(F), "-var", "pdir", os.path.join(benchlib.ROOT, "potentials")]
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=HERE,
-                       env=dict(os.environ, OMP_NUM_THREADS="1", **benchlib.MPIENV))
+           "-var", "F", repr(F), "-var", "pdir", os.path.join(ROOT, "potentials")]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=HERE, env=lmp_env())
     out = p.stdout + p.stderr
-    err = [l for l in out.splitlines() if l.startswith("ERROR")]
-    rows, hdr = [], None
+    err = first_error(out)
+    rows, hdr = [], None    # the thermo table (screen output)
     for l in out.splitlines():
         w = l.split()
         if w and w[0] == "Step":
             hdr = w; continue
         if hdr and w and re.match(r"^-?\d", w[0]) and len(w) == len(hdr):
-            try:
-                rows.append([float(x) for x in w])
-            except ValueError:
-                rows.append([float("nan")] * len(w))
+            rows.append(floats(w))
         elif hdr and l.startswith("Loop time"):
             hdr = None
-    res = {"dt": dt, "steps": int(round(T / dt)), "error": err[0] if err else None}
+    res = {"dt": dt, "steps": int(round(T / dt)), "error": err}
     if err and not rows:
-        raise RuntimeError("in.contact_dt failed before its run: %s (%s)" % (err[0], " ".join(cmd)))
+        raise RuntimeError("in.contact_dt failed before its run: %s (%s)" % (err, " ".join(cmd)))
     if err or not rows or any(x != x or abs(x) == math.inf for r in rows for x in r):
         res["verdict"] = "runaway"
-        res["why"] = err[0] if err else "non-finite output"
+        res["why"] = err or "non-finite output"
         return res
     n = len(rows)
     late = rows[int(0.9 * n):] or rows[-1:]
@@ -107,6 +101,7 @@ def contact_run(kind, dt, tdamp, T=4e-3, F=4e-4):
 
 
 def contact_sweep(log=print, kmax=32):
+    """each kind and dashpot mode over dt = 1e-6 2^(k/4) up to its limit"""
     res = {}
     for kind in ("gg", "gm", "gp", "mm"):
         for tdamp in (("stable", "literal") if kind != "mm" else ("stable",)):
@@ -140,34 +135,34 @@ def hard_scenes(cfg, dts, log=print):
               ("10x u0", {"u0": 10 * P["u0"]}), ("membrane 10x softer", {"ks": P["ks"] / 10}),
               ("almost frictionless (mu 0.01)", {"mu": 0.01})]
     out = []
-    for name, v in scenes:
-        for dt in dts:
-            tag, vv = ts.with_tshare("hard.%s.dt%g" % (re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_"), dt),
-                                     v, tshare)
-            r = ts.compress(prep, tag, dt=dt, strain_max=cfg["stab_strain"], nprint=max(1, int(round(200e-6 / dt))),
-                            guard="yes", **vv)
-            e = {"scene": name, "dt": dt, "vars": v, "ok": r["ok"], "error": r["error"], "nan": r["nan"],
-                 "final": r["final"], "cpu_s": (r["run"] or {}).get("cpu_s"),
-                 "command": "cd bench && " + r["command"].replace(ts.ROOT + "/bench/", "")}
-            e["verdict"] = "ok" if r["ok"] else (r["error"] or "failed")
-            out.append(e)
-            log("  %-32s dt %-8g %s" % (name, dt, e["verdict"] if r["ok"] else "STOP: " + str(e["verdict"])))
-    # past the limit: the guard must stop the run with an ERROR naming the cause
-    for dt in cfg["stab_past_limit"]:
-        tag, vv = ts.with_tshare("past.dt%g" % dt, {"guard_every": 10}, tshare)
+
+    def one(scene, tag, v, dt, extra):
+        tag, vv = ts.with_tshare(tag, v, tshare)
         r = ts.compress(prep, tag, dt=dt, strain_max=cfg["stab_strain"], nprint=max(1, int(round(200e-6 / dt))),
                         guard="yes", **vv)
-        e = {"scene": "reference past its limit (guard every 10 steps)", "dt": dt, "vars": {"guard_every": 10},
-             "ok": r["ok"], "error": r["error"], "nan": r["nan"], "final": r["final"],
-             "guard_fired": bool(r["error"] and "guard_" in r["error"]),
-             "command": "cd bench && " + r["command"].replace(ts.ROOT + "/bench/", "")}
+        e = {"scene": scene, "dt": dt, "vars": v, "ok": r["ok"], "error": r["error"], "nan": r["nan"],
+             "final": r["final"]}
+        e.update(extra(r))
+        e["command"] = shown("bench", r["command"], BENCH + "/")
         e["verdict"] = "ok" if r["ok"] else (r["error"] or "failed")
         out.append(e)
+        return e
+
+    for name, v in scenes:
+        for dt in dts:
+            e = one(name, "hard.%s.dt%g" % (re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_"), dt), v, dt,
+                    lambda r: {"cpu_s": (r["run"] or {}).get("cpu_s")})
+            log("  %-32s dt %-8g %s" % (name, dt, e["verdict"] if e["ok"] else "STOP: " + str(e["verdict"])))
+    # past the limit: the guard must stop the run with an ERROR naming the cause
+    for dt in cfg["stab_past_limit"]:
+        e = one("reference past its limit (guard every 10 steps)", "past.dt%g" % dt, {"guard_every": 10}, dt,
+                lambda r: {"guard_fired": bool(r["error"] and "guard_" in r["error"])})
         log("  %-32s dt %-8g %s" % ("past the limit", dt, e["verdict"]))
     return out
 
 
 def run(cfg, log=print):
+    """the estimates, the contact sweep (tshare 1 only) and the hard scenes"""
     res = {"definitions": __doc__, "estimates": estimates(), "tshare": cfg.get("stab_tshare", 1)}
     if res["tshare"] == 1:
         log("  contact kinds (in.contact_dt) ...")
@@ -182,9 +177,8 @@ def run(cfg, log=print):
 
 
 def plot(res, path):
-    from benchlib import plt
-    p = plt()
-    fig, ax = p.subplots(figsize=(7, 4))
+    """each contact kind's verdicts against dt, with the estimates"""
+    fig, ax = figure(figsize=(7, 4))
     keys = list(res["contacts"])
     for i, k in enumerate(keys):
         for pt in res["contacts"][k]["points"]:
@@ -204,4 +198,25 @@ def plot(res, path):
     ax.axvline(1e-6, color="grey", lw=0.6, ls=":")
     ax.legend(fontsize=7, loc="lower right")
     ax.set_title("stability of each contact kind against dt (paper's parameters)", fontsize=9)
-    fig.tight_layout(); fig.savefig(path, dpi=110)
+    save(fig, path)
+
+
+def bench(cfg, meta):
+    """run, write the JSON and (with the contact sweep) the plot, suffix
+    cfg["sfx"] + cfg["tsfx"]; returns the summary rows"""
+    sfx = cfg["sfx"] + cfg["tsfx"]
+    r = run(cfg)
+    r.update(meta)
+    write_json("stability%s.json" % sfx, r)
+    if r["contacts"]:
+        plot(r, os.path.join(RESULTS, "stability%s.png" % sfx))
+    rows = []
+    for k, v in r["contacts"].items():
+        est = r["estimates"][k.split("_")[0]]
+        rows.append(("stability: %s largest stable dt / first unstable (s)" % k,
+                     "%s / %s" % (v["largest_stable_dt"] and "%.3g" % v["largest_stable_dt"],
+                                  v["first_unstable_dt"] and "%.3g" % v["first_unstable_dt"]),
+                     "est. %.3g%s" % (est["estimate_dt"], ", sheet %.3g" % est["sheet_dt"] if "sheet_dt" in est else "")))
+    rows += [("stability: %s, dt %g" % (e["scene"], e["dt"]), "ok" if e["ok"] else "ERROR", (e["error"] or "")[:60])
+             for e in r["hard_scenes"]]
+    return rows + [("stability: NaN in any output", str(r["nan_anywhere"]), "False")]

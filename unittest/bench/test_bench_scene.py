@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Unit test of the benchmarks' scene helpers (bench/triaxial_scene.py,
-bench/accuracy/bench_accuracy.py), without LAMMPS (lammps() is replaced by a
+bench/accuracy/bench_accuracy.py, bench/scaling/bench_scaling.py,
+bench/membrane/bench_membrane.py), without LAMMPS (lammps() is replaced by a
 recorder):
   * a compression of a prepared sample runs with that sample's scale: a
     small-scale sample must get -var scale small (the inputs' default is
@@ -29,8 +30,10 @@ BENCH = os.path.join(HERE, "..", "..", "bench")
 sys.path.insert(0, BENCH)
 sys.path.insert(0, os.path.join(BENCH, "accuracy"))
 sys.path.insert(0, os.path.join(BENCH, "scaling"))
+sys.path.insert(0, os.path.join(BENCH, "membrane"))
 import triaxial_scene as ts  # noqa: E402
 import bench_accuracy  # noqa: E402
+import bench_membrane  # noqa: E402
 import bench_scaling  # noqa: E402
 import run_all  # noqa: E402
 
@@ -223,10 +226,10 @@ class MembranePaper(Recorded):
                     f.write("Bond    | 0.25       | 0.25       | 0.25       |   0.0 |  2.00\n")
             return "lmp", 1.0
 
-        self.replace(run_all, record)
+        self.replace(bench_membrane, record)
 
     def test_interleaved_and_on_top(self):
-        r = run_all.bench_membrane_paper(dict(mem_reps=3, memp_warm=100, memp_steps=1000), self.prep)
+        r = bench_membrane.paper_relaxed(dict(mem_reps=3, memp_warm=100, memp_steps=1000), self.prep)
         order = [c["variables"]["variant"] for c in self.calls]
         self.assertEqual(order, ["A", "B", "B", "A", "A", "B"])
         for c in self.calls:

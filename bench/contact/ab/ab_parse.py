@@ -6,42 +6,39 @@ ratio segment by segment (median, values, how many below 1).
 --json NAME: also bench/results/NAME.json with the ratios, the commit, the
 machine and the command."""
 import os
-import re
 import statistics as st
 import sys
 
-lab, res = None, {}
-for line in open(sys.argv[1]):
-    m = re.match(r"@AB (\S+) (\d+)", line)
-    if m:
-        lab = (m.group(1), int(m.group(2)))
-        continue
-    m = re.match(r"Pair\s+\|\s+\S+\s+\|\s+(\S+)", line)
-    if m and lab:
-        res.setdefault(lab[0], {})[lab[1]] = float(m.group(1))
-        lab = None
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from benchlib import arguments, labelled, parse_runs, stamp, write_json  # noqa: E402
+
+ap = arguments(__doc__)
+ap.add_argument("log")
+ap.add_argument("--json", metavar="NAME")
+ap.add_argument("--command")
+a = ap.parse_args()
+# the Pair time of each segment '@AB style rep' (the run 0 after it has no breakdown)
+res = {s: {k: r["sections"]["Pair"] for k, r in d.items()}
+       for s, d in labelled([r for r in parse_runs(a.log, "@AB") if "Pair" in r["sections"]]).items()}
 ref = res["hz"]
 for s, d in res.items():
     rr = [d[k] / ref[k] for k in d]
     print("%-8s pair mean %.3f s, / gran/hertz/history median %.3f [%s]"
           % (s, st.mean(d.values()), st.median(rr), " ".join("%.2f" % x for x in rr)))
-out = {"log": os.path.abspath(sys.argv[1]), "segments": {s: [d[k] for k in sorted(d)] for s, d in res.items()},
+out = {"log": os.path.abspath(a.log), "segments": {s: [d[k] for k in sorted(d)] for s, d in res.items()},
        "ratios": {}}
 names = list(res)
-for a in names:    # every ordered pair: a's pair time over b's, segment by segment
-    for b in names:
-        if a == b:
+for x in names:    # every ordered pair: x's pair time over y's, segment by segment
+    for y in names:
+        if x == y:
             continue
-        rr = [res[a][k] / res[b][k] for k in res[b]]
-        out["ratios"]["%s/%s" % (a, b)] = {"median": st.median(rr), "min": min(rr), "max": max(rr),
-                                          "below_1": sum(x < 1 for x in rr), "n": len(rr)}
-        if b == "hz" or (a != "hz" and names.index(a) > names.index(b)):
+        rr = [res[x][k] / res[y][k] for k in res[y]]
+        out["ratios"]["%s/%s" % (x, y)] = {"median": st.median(rr), "min": min(rr), "max": max(rr),
+                                          "below_1": sum(v < 1 for v in rr), "n": len(rr)}
+        if y == "hz" or (x != "hz" and names.index(x) > names.index(y)):
             print("%s / %s median %.3f [%.3f, %.3f], below 1 in %d of %d"
-                  % (a, b, st.median(rr), min(rr), max(rr), sum(x < 1 for x in rr), len(rr)))
-if "--json" in sys.argv:
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-    from benchlib import commit, machine, write_json
-    out.update({"commit": commit(), "machine": machine(), "note": "pair time of 100-step segments, styles "
-                "interleaved in one process (bench/contact/ab); ratios segment by segment",
-                "command": sys.argv[sys.argv.index("--command") + 1] if "--command" in sys.argv else None})
-    write_json(sys.argv[sys.argv.index("--json") + 1] + ".json", out)
+                  % (x, y, st.median(rr), min(rr), max(rr), sum(v < 1 for v in rr), len(rr)))
+if a.json:
+    out.update(stamp(note="pair time of 100-step segments, styles interleaved in one process "
+                     "(bench/contact/ab); ratios segment by segment", command=a.command))
+    write_json(a.json + ".json", out)
