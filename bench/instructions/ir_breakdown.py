@@ -27,7 +27,7 @@ Cases (each a separate valgrind run, a few minutes in all):
   membrane bench/membrane at the paper's scale, 100 + 200 steps:
            Ir of the integration with the membrane (B) against the grains in
            the hard cylinder (A), the cylinder both ways
-Writes bench/results/instructions.json.
+Writes bench/results/instructions.json (--out: another name).
 """
 import json, os, re, shutil, subprocess, sys, tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -110,8 +110,7 @@ def platen_case(lmp, grains, ztop, R, nsteps, tag):
             pp["platens_percent_of_step"] = round(100 * plat / (2.0 * nsteps) / step, 2)
             cylr = pick(fns, "FixWallGran::post_force")
         else:
-            # the same two platens as with fix wall/gran: the rest is the cylinder's
-            cylr = pick(fns, "FixPlaten::post_force") - plat
+            cylr = pick(fns, "FixPlatenZCylinder::post_force")
         pp["cylinder_%s_percent_of_step" % variant] = round(100 * cylr / nsteps / step, 2)
     pp["platens_and_platen_cylinder_percent"] = round(
         pp["platens_percent_of_step"] + pp["cylinder_platen_percent_of_step"], 2)
@@ -120,12 +119,14 @@ def platen_case(lmp, grains, ztop, R, nsteps, tag):
 
 # the parts of the relaxed membrane case and of the demo scene: (label, function names)
 RELAXED_PARTS = [("pair", ("PairGranFazekasHistory::",)), ("bond membrane", ("BondMembrane::",)),
-                 ("fix membrane/pressure", ("FixMembranePressure::",)), ("fix platen (all)", ("FixPlaten::",)),
+                 ("fix membrane/pressure", ("FixMembranePressure::", "FixMembraneFacets::")),
+                 ("fix platen (all)", ("FixPlaten", "PlatenSeal::")),
                  ("fix nve (nodes)", ("FixNVE::",)), ("fix nve/sphere", ("FixNVESphere::",)),
                  ("neighbor", ("NPair", "Neighbor::")), ("comm", ("CommBrick::", "AtomVec")),
                  ("memset (force clear, ...)", ("memset",))]
 SCENE_PARTS = [("pair gran/fazekas/history", ("PairGranFazekasHistory::",)), ("bond membrane", ("BondMembrane::",)),
-               ("fix membrane/pressure", ("FixMembranePressure::",)), ("fix platen (2)", ("FixPlaten::",)),
+               ("fix membrane/pressure", ("FixMembranePressure::", "FixMembraneFacets::")),
+               ("fix platen (2)", ("FixPlaten", "PlatenSeal::")),
                ("fix nve/sphere (grains)", ("FixNVESphere::",)), ("fix nve (nodes)", ("FixNVE::",)),
                ("fix move + atom-style variables (sealed rings, outputs)", ("FixMove::", "Variable::")),
                ("neighbor lists", ("NPair", "Neighbor::")), ("memset (force clear, ...)", ("memset",))]
@@ -136,11 +137,13 @@ def main():
     ap.add_argument("--cases", default="contact,platen,scene",
                     help="comma list of contact, platen, platen_paper, scene, membrane, membrane_relaxed (the paper-scale "
                          "membrane case takes about 30 min under valgrind)")
+    ap.add_argument("--out", default="instructions.json",
+                    help="the results file in bench/results/ (default instructions.json)")
     a = ap.parse_args()
     cases = a.cases.split(",")
     lmp = os.path.abspath(a.lmp)
     os.makedirs(BUILD, exist_ok=True)
-    out = os.path.join(RESULTS, "instructions.json")
+    out = os.path.join(RESULTS, a.out)
     # results of cases not run this time are kept from the file
     res = json.load(open(out)) if os.path.exists(out) else {}
     res.update({"what": "valgrind callgrind instruction counts (Ir), deterministic", "lmp": lmp})
@@ -250,8 +253,8 @@ def main():
         for k, v in res["scene_demo_run_c"]["percent"].items():
             print("scene: %-58s %6.2f %%" % (k, v))
     res.update(stamp(command="/usr/bin/python3 bench/instructions/ir_breakdown.py --lmp " +
-                     os.path.relpath(lmp, ROOT) + " --cases " + a.cases))
-    print("wrote", write_json("instructions.json", res))
+                     os.path.relpath(lmp, ROOT) + " --cases " + a.cases + " --out " + a.out))
+    print("wrote", write_json(a.out, res))
 
 
 if __name__ == "__main__":

@@ -84,7 +84,7 @@ def plot(res, path):
 
 GROUPS = [("pair gran/fazekas/history", ("PairGranFazekasHistory",)),
           ("bond membrane", ("BondMembrane",)),
-          ("fix membrane/pressure", ("FixMembranePressure",)),
+          ("fix membrane/pressure", ("FixMembranePressure", "FixMembraneFacets")),
           ("fix platen (+ granular sub-models)", ("FixPlaten", "Granular_NS", "GranSubMod")),
           ("input variables and string parsing (in.seal, the curve)",
            ("Variable::", "strcmp", "re_compile", "strtod", "matchpattern", "matchone", "utils::", "str", "Tokenizer")),

@@ -7,14 +7,9 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   MEMBRANE package: code-generation setting for the package's hot loops,
-   included first by the source files whose loops gain from it (the pair
-   style and fix membrane/pressure; not bond membrane, whose loop loses).
-
-   GCC's SLP vectoriser packs the 3-vectors of these loops into pairs of SSE
-   lanes and spends more instructions on shuffles than it saves, so it is
-   switched off for them (the instruction counts are in bench/README.md).
-   Other compilers are left alone.
+   MEMBRANE package: included first by the pair style (and /omp) and fix
+   membrane/pressure, whose 3-vector loops GCC's SLP vectoriser makes longer
+   (more shuffles than it saves; measured in bench/instructions, doc/benchmarks.rst).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_MEMBRANE_COMPILE_H
