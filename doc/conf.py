@@ -38,6 +38,7 @@ LAMMPS_DOCS = {
     "unfix", "write_data", "write_restart", "plugin", "Modify_requirements",
     "Modify_style", "compute_bond_local", "compute_born_matrix", "fix_ave_time",
     "minimize", "clear", "compute_pe_atom", "compute_pair", "delete_atoms",
+    "fix_controller",
 }
 
 

@@ -9,7 +9,8 @@
 # random placement, tools/triaxial_sample.py, default 20051), DT and TSHARE
 # (time step and tshare of the runs, default 3e-6 and 3: within 0.5 % of the
 # dt -> 0 curve, bench/accuracy; the preparation keeps the paper's 1e-6 and
-# the two-body dashpot).  Fails when a log says that a restart's per-atom
+# the two-body dashpot), RUNVARS (more -var options of in.run, e.g.
+# "-var path undrained": examples/paths).  Fails when a log says that a restart's per-atom
 # data of a fix went unused (a contact history not read back).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
 # Started again it goes on: the preparation from out-<scale>/prep.stage, each run
@@ -51,7 +52,7 @@ grep '^PREP' "$out/log.prepare" || true
 t1=$(date +%s)
 for r in $runs; do
   (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" -var run $r \
-      -var strain_max $strain -var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} \
+      -var strain_max $strain -var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} ${RUNVARS} \
       -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
   grep '^RUN' "$out/log.run_$r" | head -2
   grep '^PROGRESS' "$out/log.run_$r" | tail -1

@@ -36,6 +36,8 @@ action fix_membrane_facets.cpp
 action fix_membrane_facets.h
 action fix_membrane_pressure.cpp
 action fix_membrane_pressure.h
+action fix_membrane_servo.cpp
+action fix_membrane_servo.h
 
 # need GRANULAR
 action pair_gran_fazekas_history.cpp pair_gran_hooke_history.h

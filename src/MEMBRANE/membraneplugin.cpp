@@ -22,6 +22,7 @@
 #include "bond_membrane.h"
 #include "compute_membrane_outside.h"
 #include "fix_membrane_pressure.h"
+#include "fix_membrane_servo.h"
 #include "fix_platen.h"
 #include "fix_platen_zcylinder.h"
 #include "pair_gran_fazekas_history.h"
@@ -51,6 +52,8 @@ const Entry entries[] = {
      nullptr},
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
      &create_with_args<FixMembranePressure>},
+    {"fix", "membrane/servo", "MEMBRANE integral controller (undrained test)", nullptr,
+     &create_with_args<FixMembraneServo>},
     {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_with_args<FixPlaten>},
     {"fix", "platen/zcylinder", "MEMBRANE hard cylinder with the platen's contacts", nullptr,
      &create_with_args<FixPlatenZCylinder>},

@@ -7,7 +7,10 @@ membrane_add_test(test_membrane_parallel SOURCES ${_mdir}/test_membrane_parallel
   LABELS membrane)
 membrane_add_test(test_membrane_errors SOURCES ${_mdir}/test_membrane_errors.cpp NP 1
   LABELS membrane)
-foreach(_t test_membrane_physics test_membrane_parallel test_membrane_errors)
+# fix membrane/servo (the undrained test's controller)
+membrane_add_test(test_membrane_servo SOURCES ${_mdir}/test_membrane_servo.cpp NP 1 2
+  LABELS membrane)
+foreach(_t test_membrane_physics test_membrane_parallel test_membrane_errors test_membrane_servo)
   target_include_directories(${_t} PRIVATE ${_mdir})
 endforeach()
 # the harness's omp (no membrane/omp style), kokkos_omp (no KOKKOS) and

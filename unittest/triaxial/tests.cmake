@@ -51,3 +51,14 @@ foreach(_t morphology:3 analysis:6 ensemble:8 packing:1 references:3)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
     PASS_REGEX "${_ran}" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
 endforeach()
+
+# The confinement paths (examples/paths): undrained and constant mean stress
+# at the demo scale to 2 % in a fresh folder of the build tree, checked by
+# test_paths.py: volume within 0.1 % of V0 (undrained), p within 1 % (meanp),
+# sigma_3 >= 0, the first percent as the committed demo references (q/p
+# within 0.02)
+membrane_add_lmp_test(triaxial_paths
+  COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-paths && export BASE=${CMAKE_BINARY_DIR}/triaxial-paths STRAIN=0.02 && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh undrained demo ${LMP} && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh meanp demo ${LMP} && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_paths.py ${CMAKE_BINARY_DIR}/triaxial-paths"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/paths
+  PASS_REGEX "Ran 3 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
+set_tests_properties(triaxial_paths PROPERTIES PROCESSORS 2)

@@ -1,0 +1,72 @@
+"""Plots and numbers of the confinement paths (examples/paths/run.sh):
+    /usr/bin/python3 examples/paths/plot_paths.py OUT_OR_REFERENCE_DIR ...
+Each argument is a folder with path.run_c.dat (in.run -var path ...), named
+out-PATH-SCALE/ or reference-PATH-SCALE/.  Writes paths.png (q against p, q/p
+and the excess pore pressure against the axial strain, the volumetric
+strain) into the first folder's parent and prints a JSON summary per path:
+the largest |eps_v| (undrained: the servo's volume error); |p/p0 - 1| (meanp;
+p0 the mean stress at the start): largest and median of the file's values
+(200-step averages) and largest mean over windows of 0.5 % of axial strain;
+the peak and final q/p."""
+import json, os, sys
+import numpy as np
+
+COLS = ["step", "strain", "s1", "s3", "p", "q", "du", "epsv", "V", "p0"]
+
+
+def read_path(folder):
+    """the columns of folder/path.run_c.dat as a dict of arrays"""
+    d = np.loadtxt(os.path.join(folder, "path.run_c.dat"), comments="#", ndmin=2)
+    return {c: d[:, k] for k, c in enumerate(COLS)}
+
+
+def summary(d):
+    """the numbers the tests and the doc page quote"""
+    qp = d["q"] / d["p"]
+    k = int(np.argmax(qp))
+    rel = d["p"] / d["p0"] - 1.0
+    # means of p over windows of 0.5 % of axial strain
+    e = d["strain"]
+    win = [rel[(e >= a) & (e < a + 0.005)].mean() for a in np.arange(0.0, e[-1], 0.005)
+           if np.any((e >= a) & (e < a + 0.005))]
+    return {"points": len(d["strain"]), "strain_last": float(d["strain"][-1]),
+            "max_abs_epsv": float(np.max(np.abs(d["epsv"]))),
+            "max_abs_p_rel": float(np.max(np.abs(rel))),
+            "median_abs_p_rel": float(np.median(np.abs(rel))),
+            "max_abs_p_rel_window": float(np.max(np.abs(win))),
+            "qp_peak": float(qp[k]), "strain_at_qp_peak": float(d["strain"][k]),
+            "qp_last": float(qp[-1]), "du_last": float(d["du"][-1]),
+            "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1])}
+
+
+def main(folders):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 2, figsize=(10, 8))
+    out = {}
+    for f in folders:
+        name = os.path.basename(os.path.normpath(f)).replace("reference-", "").replace("out-", "")
+        d = read_path(f)
+        out[name] = summary(d)
+        ax[0, 0].plot(d["p"], d["q"], label=name)
+        ax[0, 1].plot(100 * d["strain"], d["q"] / d["p"], label=name)
+        ax[1, 0].plot(100 * d["strain"], d["du"], label=name)
+        ax[1, 1].plot(100 * d["strain"], 100 * d["epsv"], label=name)
+    for a, (x, y) in zip(ax.flat, [("p (Pa)", "q (Pa)"), ("axial strain (%)", "q/p"),
+                                   ("axial strain (%)", "du = sigma_c - sigma_3 (Pa)"),
+                                   ("axial strain (%)", "volumetric strain (%)")]):
+        a.set_xlabel(x)
+        a.set_ylabel(y)
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    png = os.path.join(os.path.dirname(os.path.abspath(folders[0])), "paths.png")
+    fig.savefig(png, dpi=90)
+    print(json.dumps(out, indent=1))
+    print("wrote", png)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    main(sys.argv[1:])

@@ -1,0 +1,28 @@
+#!/bin/bash
+# One confinement path of the triaxial test (examples/triaxial/in.path),
+# strain controlled by the upper platen as the paper's run (c):
+#   bash examples/paths/run.sh PATH [SCALE] [/path/to/lmp]
+# PATH strain | undrained | meanp; SCALE demo (default) | small | paper.
+# The paths of a scale share one prepared sample (out-prep-SCALE/, made on
+# the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
+# (strain, sigma_1, sigma_3, p, q, du, eps_v, V), curve.run_c.dat, logs.
+# Environment: STRAIN (final axial strain, 0.10), NP (ranks, 2), BASE (the
+# folder of out-prep-SCALE and out-PATH-SCALE, default this one), and those of
+# examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
+set -e
+p=${1:?usage: run.sh strain|undrained|meanp [scale] [lmp]}
+scale=${2:-demo}
+here=$(cd "$(dirname "$0")" && pwd)
+lmp=${3:-$here/../../build/lmp}
+case $p in strain|undrained|meanp) ;; *) echo "run.sh: PATH must be strain, undrained or meanp, not $p"; exit 1 ;; esac
+base=${BASE:-$here}
+mkdir -p "$base"
+prep=$base/out-prep-$scale
+if [ ! -f "$prep/prep.restart" ]; then
+  OUT=$prep STRAIN=0 RUNS=c bash "$here/../triaxial/run.sh" $scale "$lmp" > "$prep.log" 2>&1 \
+    || { tail -5 "$prep.log"; exit 1; }
+fi
+out=$base/out-$p-$scale
+mkdir -p "$out"
+cp "$prep"/prep.restart "$prep"/prep.vars "$out/"
+OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="-var path $p" bash "$here/../triaxial/run.sh" $scale "$lmp"

@@ -1,0 +1,58 @@
+"""The confinement paths (examples/paths, examples/triaxial/in.path) at the
+demo scale, run by the CTest test triaxial_paths into FOLDER (argument 1):
+the undrained test keeps the sample's volume within 0.1 % of V0, the
+constant-mean-stress path keeps p within 1 % of p0 (means over 0.5 % of
+strain, and the median), both reach their strain
+with sigma_3 >= 0, and their first percent of strain (short of the chaotic
+horizon) follows the committed demo references within 0.02 in q/p."""
+import os, sys, unittest
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PATHS = os.path.join(HERE, "..", "..", "examples", "paths")
+sys.path.insert(0, PATHS)
+from plot_paths import read_path, summary  # noqa: E402
+
+FOLDER = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(PATHS)
+STRAIN = 0.02
+
+
+def both(name):
+    """this run's path and the committed reference's, cut to the first 1 %"""
+    run = read_path(os.path.join(FOLDER, "out-%s-demo" % name))
+    ref = read_path(os.path.join(PATHS, "reference-%s-demo" % name))
+    return run, ref
+
+
+class Paths(unittest.TestCase):
+    def test_undrained_volume(self):
+        d = read_path(os.path.join(FOLDER, "out-undrained-demo"))
+        s = summary(d)
+        self.assertGreaterEqual(s["strain_last"], STRAIN - 5e-4)
+        self.assertLess(s["max_abs_epsv"], 1e-3)
+        self.assertTrue(np.all(d["s3"] >= 0.0))
+        # the dense sample dilates: the servo raises sigma_3 (du < 0)
+        self.assertLess(s["du_last"], 0.0)
+
+    def test_meanp_constant(self):
+        d = read_path(os.path.join(FOLDER, "out-meanp-demo"))
+        s = summary(d)
+        self.assertGreaterEqual(s["strain_last"], STRAIN - 5e-4)
+        # p within 1 % of p0: the means over 0.5 % of strain and the median
+        # (single 200-step averages follow sigma_1's stick-slip, up to 5 %)
+        self.assertLess(s["max_abs_p_rel_window"], 0.01)
+        self.assertLess(s["median_abs_p_rel"], 0.01)
+        self.assertTrue(np.all(d["s3"] >= 0.0))
+
+    def test_first_percent_as_reference(self):
+        for name in ("undrained", "meanp"):
+            run, ref = both(name)
+            for d in (run, ref):
+                self.assertGreater(np.sum(d["strain"] < 0.01), 10, name)
+            x = ref["strain"][ref["strain"] < 0.01]
+            qr = np.interp(x, run["strain"], run["q"] / run["p"])
+            self.assertLess(np.max(np.abs(qr - (ref["q"] / ref["p"])[: len(x)])), 0.02, name)
+
+
+if __name__ == "__main__":
+    unittest.main()
