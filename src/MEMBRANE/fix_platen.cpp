@@ -41,7 +41,6 @@
 #include "math_extra.h"
 #include "modify.h"
 #include "platen_seal.h"
-#include "respa.h"
 #include "update.h"
 #include "variable.h"
 
@@ -84,7 +83,6 @@ FixPlaten::FixPlaten(LAMMPS *lmp, int narg, char **arg) :
   seal = new PlatenSeal(lmp);
   mode = FIXED;
   tiltflag = 0;
-  nlevels_respa = 0;
   target = 0.0;
   tvar = -1;
   mass = 0.0;
@@ -241,11 +239,6 @@ int FixPlaten::setmask()
 
 void FixPlaten::init()
 {
-  // with rRESPA the platen lives on the outermost level, with the full step
-  nlevels_respa = 0;
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
-
   if (mode == FORCE && mass <= 0.0)
     error->all(FLERR, "Fix platen: mode force requires a mass > 0 (keyword mass)");
   if (tiltflag && mode == FIXED)
@@ -291,7 +284,6 @@ double FixPlaten::eval_target()
 
 void FixPlaten::setup(int vflag)
 {
-  cand_valid = 0;
   // a prescribed velocity is set by the drive: its kinetic energy is the
   // drive's work (as that of every later change of vz in mode velocity)
   const double ke0 = platen_ke();
@@ -302,14 +294,7 @@ void FixPlaten::setup(int vflag)
   dzstep = 0.0;
 
   seal->start();
-  if (nlevels_respa == 0) {
-    post_force(vflag);
-  } else {
-    auto *respa = dynamic_cast<Respa *>(update->integrate);
-    respa->copy_flevel_f(nlevels_respa - 1);
-    post_force(vflag);
-    respa->copy_f_flevel(nlevels_respa - 1);
-  }
+  setup_forces(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -317,11 +302,6 @@ void FixPlaten::setup(int vflag)
 void FixPlaten::initial_integrate_respa(int vflag, int ilevel, int /*iloop*/)
 {
   if (ilevel == nlevels_respa - 1) initial_integrate(vflag);
-}
-
-void FixPlaten::post_force_respa(int vflag, int ilevel, int /*iloop*/)
-{
-  if (ilevel == nlevels_respa - 1) post_force(vflag);
 }
 
 void FixPlaten::final_integrate_respa(int ilevel, int /*iloop*/)

@@ -48,7 +48,6 @@ class FixPlaten : public FixPlatenContact {
   void end_of_step() override;
   void final_integrate() override;
   void initial_integrate_respa(int, int, int) override;
-  void post_force_respa(int, int, int) override;
   void final_integrate_respa(int, int) override;
   int modify_param(int, char **) override;
   double compute_vector(int) override;
@@ -80,7 +79,6 @@ class FixPlaten : public FixPlatenContact {
   double mass;       // platen mass M
   double inertia;    // tilting moment of inertia I about horizontal axes
   double area;       // area for the stress output
-  int nlevels_respa;
 
   // prescribed value (vz in VELOCITY, Fz in FORCE) as number or variable
   double target;

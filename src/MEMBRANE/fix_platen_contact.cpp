@@ -34,6 +34,7 @@
 #include "membrane_contact.h"
 #include "memory.h"
 #include "neighbor.h"
+#include "respa.h"
 #include "update.h"
 
 #include <cmath>
@@ -91,6 +92,7 @@ FixPlatenContact::FixPlatenContact(LAMMPS *lmp, int narg, char **arg) :
 
   cyl = 0;
   dt = update->dt;
+  nlevels_respa = 0;
   x0 = y0 = zp = vz = 0.0;
   normal[0] = normal[1] = normal[2] = 0.0;
   omega[0] = omega[1] = omega[2] = 0.0;
@@ -265,6 +267,11 @@ void FixPlatenContact::init()
 {
   dt = update->dt;
   model->dt = dt;
+
+  // with rRESPA the wall lives on the outermost level, with the full step
+  nlevels_respa = 0;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
 
   // every atom of the group must be a sphere with a radius and a mass
   int bad = 0;
@@ -508,6 +515,28 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
     sums[5] -= tmp[2] + ti[2];
     sums[6] += 1.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the forces at the setup of a run, on the outermost rRESPA level if any
+------------------------------------------------------------------------- */
+
+void FixPlatenContact::setup_forces(int vflag)
+{
+  cand_valid = 0;
+  if (nlevels_respa == 0) {
+    post_force(vflag);
+  } else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(nlevels_respa - 1);
+    post_force(vflag);
+    respa->copy_f_flevel(nlevels_respa - 1);
+  }
+}
+
+void FixPlatenContact::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == nlevels_respa - 1) post_force(vflag);
 }
 
 /* ----------------------------------------------------------------------

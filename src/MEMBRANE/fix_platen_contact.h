@@ -38,6 +38,7 @@ class FixPlatenContact : public Fix {
   ~FixPlatenContact() override;
   void init() override;
   void post_neighbor() override;
+  void post_force_respa(int, int, int) override;
   void reset_dt() override;
   int modify_param(int, char **) override;
   double compute_scalar() override;
@@ -59,6 +60,7 @@ class FixPlatenContact : public Fix {
   const char *style_name;    // "platen" or "platen/zcylinder", for messages
   int cyl;                   // 1: the cylinder, 0: a plane
   double dt;
+  int nlevels_respa;    // rRESPA: the wall acts on the outermost level
 
   // the wall: a plane through the pivot (x0, y0, zp) with the unit normal
   // into the sample, moving with vz and turning with omega (horizontal); the
@@ -96,6 +98,7 @@ class FixPlatenContact : public Fix {
   int parse_keyword(int, char **, int, int &);
   void start_history(int);
   void contact_forces();
+  void setup_forces(int);
   double elastic_energy();
   double lost_spring_energy(const double *h) const;
 

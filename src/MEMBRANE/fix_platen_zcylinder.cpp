@@ -22,7 +22,6 @@
 
 #include "comm.h"
 #include "error.h"
-#include "respa.h"
 #include "update.h"
 
 #include <cstring>
@@ -39,7 +38,7 @@ static constexpr int RESTART_VERSION = 1;
 /* ---------------------------------------------------------------------- */
 
 FixPlatenZCylinder::FixPlatenZCylinder(LAMMPS *lmp, int narg, char **arg) :
-    FixPlatenContact(lmp, narg, arg), nlevels_respa(0)
+    FixPlatenContact(lmp, narg, arg)
 {
   cyl = 1;
   // the radius, kept in zp: the wall distance reads it there
@@ -76,28 +75,9 @@ int FixPlatenZCylinder::setmask()
 
 /* ---------------------------------------------------------------------- */
 
-void FixPlatenZCylinder::init()
-{
-  // with rRESPA the wall acts on the outermost level, as fix platen
-  nlevels_respa = 0;
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
-  FixPlatenContact::init();
-}
-
-/* ---------------------------------------------------------------------- */
-
 void FixPlatenZCylinder::setup(int vflag)
 {
-  cand_valid = 0;
-  if (nlevels_respa == 0) {
-    post_force(vflag);
-  } else {
-    auto *respa = dynamic_cast<Respa *>(update->integrate);
-    respa->copy_flevel_f(nlevels_respa - 1);
-    post_force(vflag);
-    respa->copy_f_flevel(nlevels_respa - 1);
-  }
+  setup_forces(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -105,11 +85,6 @@ void FixPlatenZCylinder::setup(int vflag)
 void FixPlatenZCylinder::post_force(int /*vflag*/)
 {
   contact_forces();
-}
-
-void FixPlatenZCylinder::post_force_respa(int vflag, int ilevel, int /*iloop*/)
-{
-  if (ilevel == nlevels_respa - 1) post_force(vflag);
 }
 
 /* ----------------------------------------------------------------------

@@ -35,16 +35,11 @@ class FixPlatenZCylinder : public FixPlatenContact {
  public:
   FixPlatenZCylinder(class LAMMPS *, int, char **);
   int setmask() override;
-  void init() override;
   void setup(int) override;
   void post_force(int) override;
-  void post_force_respa(int, int, int) override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
-
- protected:
-  int nlevels_respa;
 };
 
 }    // namespace LAMMPS_NS
