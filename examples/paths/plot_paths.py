@@ -7,7 +7,8 @@ strain) into the first folder's parent and prints a JSON summary per path:
 the largest |eps_v| (undrained: the servo's volume error); |p/p0 - 1| (meanp;
 p0 the mean stress at the start): largest and median of the file's values
 (200-step averages) and largest mean over windows of 0.5 % of axial strain;
-the peak and final q/p."""
+the peak and final q/p; the peak and late friction angles and the largest
+dilatancy angle (angles())."""
 import json, os, sys
 import numpy as np
 
@@ -20,15 +21,40 @@ def read_path(folder):
     return {c: d[:, k] for k, c in enumerate(COLS)}
 
 
+def windows(e, y, width):
+    """means of y over consecutive windows [a, a + width) of e"""
+    return np.array([y[(e >= a) & (e < a + width)].mean() for a in np.arange(0.0, e[-1], width)
+                     if np.any((e >= a) & (e < a + width))])
+
+
+def angles(d):
+    """friction and dilatancy angles (degrees) of triaxial compression:
+    sin(phi) = (s1 - s3)/(s1 + s3), its largest 0.5 %-window mean (peak) and
+    its mean over the last 2 % of strain; sin(psi) = -r/(2 - r) with r =
+    d(eps_v)/d(eps_1) (eps_v > 0 in compression), r fitted over windows of 1 %,
+    the largest psi"""
+    e = d["strain"]
+    sphi = (d["s1"] - d["s3"]) / (d["s1"] + d["s3"])
+    peak = np.max(windows(e, sphi, 0.005))
+    last = sphi[e >= e[-1] - 0.02].mean()
+    psi = []
+    for a in np.arange(0.0, e[-1] - 0.005, 0.01):
+        m = (e >= a) & (e < a + 0.01)
+        if np.sum(m) >= 3:
+            r = np.polyfit(e[m], d["epsv"][m], 1)[0]
+            psi.append(np.degrees(np.arcsin(-r / (2.0 - r))))
+    deg = lambda x: float(np.degrees(np.arcsin(x)))
+    return {"phi_peak_deg": deg(peak), "phi_last2pc_deg": deg(last),
+            "psi_max_deg": float(max(psi)) if psi else None}
+
+
 def summary(d):
     """the numbers the tests and the doc page quote"""
     qp = d["q"] / d["p"]
     k = int(np.argmax(qp))
     rel = d["p"] / d["p0"] - 1.0
     # means of p over windows of 0.5 % of axial strain
-    e = d["strain"]
-    win = [rel[(e >= a) & (e < a + 0.005)].mean() for a in np.arange(0.0, e[-1], 0.005)
-           if np.any((e >= a) & (e < a + 0.005))]
+    win = windows(d["strain"], rel, 0.005)
     return {"points": len(d["strain"]), "strain_last": float(d["strain"][-1]),
             "max_abs_epsv": float(np.max(np.abs(d["epsv"]))),
             "max_abs_p_rel": float(np.max(np.abs(rel))),
@@ -36,7 +62,7 @@ def summary(d):
             "max_abs_p_rel_window": float(np.max(np.abs(win))),
             "qp_peak": float(qp[k]), "strain_at_qp_peak": float(d["strain"][k]),
             "qp_last": float(qp[-1]), "du_last": float(d["du"][-1]),
-            "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1])}
+            "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1]), **angles(d)}
 
 
 def main(folders):

@@ -11,7 +11,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 PATHS = os.path.join(HERE, "..", "..", "examples", "paths")
 sys.path.insert(0, PATHS)
-from plot_paths import read_path, summary  # noqa: E402
+from plot_paths import angles, read_path, summary  # noqa: E402
 
 FOLDER = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(PATHS)
 STRAIN = 0.02
@@ -22,6 +22,18 @@ def both(name):
     run = read_path(os.path.join(FOLDER, "out-%s-demo" % name))
     ref = read_path(os.path.join(PATHS, "reference-%s-demo" % name))
     return run, ref
+
+
+class Angles(unittest.TestCase):
+    def test_synthetic(self):
+        # sigma_1 = 3 sigma_3: sin(phi) = 1/2; eps_v = -eps_1/2: sin(psi) = 0.5/2.5
+        e = np.linspace(0.0, 0.1, 501)
+        d = {"strain": e, "s1": np.full_like(e, 1500.0), "s3": np.full_like(e, 500.0),
+             "epsv": -0.5 * e}
+        a = angles(d)
+        self.assertAlmostEqual(a["phi_peak_deg"], 30.0, places=9)
+        self.assertAlmostEqual(a["phi_last2pc_deg"], 30.0, places=9)
+        self.assertAlmostEqual(a["psi_max_deg"], np.degrees(np.arcsin(0.2)), places=9)
 
 
 class Paths(unittest.TestCase):
