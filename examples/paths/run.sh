@@ -7,7 +7,10 @@
 # the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
 # (strain, sigma_1, sigma_3, p, q, du, eps_v, V), curve.run_c.dat, logs.
 # Environment: STRAIN (final axial strain, 0.10), NP (ranks, 2), BASE (the
-# folder of out-prep-SCALE and out-PATH-SCALE, default this one), and those of
+# folder of out-prep-SCALE and out-PATH-SCALE, default this one), SIGMA_C
+# (another confining pressure in Pa for the preparation and the run: the
+# folders get -sSIGMA_C; envelope.py fits the Mohr-Coulomb envelope of such
+# a family), and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
 p=${1:?usage: run.sh strain|undrained|meanp [scale] [lmp]}
@@ -17,12 +20,14 @@ lmp=${3:-$here/../../build/lmp}
 case $p in strain|undrained|meanp) ;; *) echo "run.sh: PATH must be strain, undrained or meanp, not $p"; exit 1 ;; esac
 base=${BASE:-$here}
 mkdir -p "$base"
-prep=$base/out-prep-$scale
+tag=$scale${SIGMA_C:+-s$SIGMA_C}
+sc=${SIGMA_C:+-var sigma_c $SIGMA_C}
+prep=$base/out-prep-$tag
 if [ ! -f "$prep/prep.restart" ]; then
-  OUT=$prep STRAIN=0 RUNS=c bash "$here/../triaxial/run.sh" $scale "$lmp" > "$prep.log" 2>&1 \
+  OUT=$prep STRAIN=0 RUNS=c PREPVARS="$sc" bash "$here/../triaxial/run.sh" $scale "$lmp" > "$prep.log" 2>&1 \
     || { tail -5 "$prep.log"; exit 1; }
 fi
-out=$base/out-$p-$scale
+out=$base/out-$p-$tag
 mkdir -p "$out"
 cp "$prep"/prep.restart "$prep"/prep.vars "$out/"
-OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="-var path $p" bash "$here/../triaxial/run.sh" $scale "$lmp"
+OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="-var path $p $sc" bash "$here/../triaxial/run.sh" $scale "$lmp"

@@ -9,8 +9,9 @@
 # random placement, tools/triaxial_sample.py, default 20051), DT and TSHARE
 # (time step and tshare of the runs, default 3e-6 and 3: within 0.5 % of the
 # dt -> 0 curve, bench/accuracy; the preparation keeps the paper's 1e-6 and
-# the two-body dashpot), RUNVARS (more -var options of in.run, e.g.
-# "-var path undrained": examples/paths).  Fails when a log says that a restart's per-atom
+# the two-body dashpot), RUNVARS and PREPVARS (more -var options of in.run
+# and in.prepare, e.g. "-var path undrained", "-var sigma_c 1000":
+# examples/paths).  Fails when a log says that a restart's per-atom
 # data of a fix went unused (a contact history not read back).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
 # Started again it goes on: the preparation from out-<scale>/prep.stage, each run
@@ -44,7 +45,7 @@ t0=$(date +%s)
 SEED=${SEED:-20051} bash gen.sh $scale $PY "$out"
 frozen=$(bash freeze.sh "$out" $scale run-$(date +%Y%m%d-%H%M%S))
 if [ ! -f "$out/prep.restart" ]; then
-  (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" $extra \
+  (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" $extra ${PREPVARS} \
       -in in.prepare -log "$out/log.prepare" > "$out/screen.prepare") \
     || { grep -h "ERROR" "$out/log.prepare" "$out/screen.prepare" | tail -3; exit 1; }
 fi

@@ -12,6 +12,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PATHS = os.path.join(HERE, "..", "..", "examples", "paths")
 sys.path.insert(0, PATHS)
 from plot_paths import angles, read_path, summary  # noqa: E402
+from envelope import fit  # noqa: E402
 
 FOLDER = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(PATHS)
 STRAIN = 0.02
@@ -34,6 +35,21 @@ class Angles(unittest.TestCase):
         self.assertAlmostEqual(a["phi_peak_deg"], 30.0, places=9)
         self.assertAlmostEqual(a["phi_last2pc_deg"], 30.0, places=9)
         self.assertAlmostEqual(a["psi_max_deg"], np.degrees(np.arcsin(0.2)), places=9)
+
+
+class Envelope(unittest.TestCase):
+    def test_circles_on_a_line(self):
+        # circles tangent to t = s sin(30 deg) + c cos(30 deg), c = 100 Pa
+        phi, c = np.radians(30.0), 100.0
+        peaks = []
+        for s3 in (250.0, 500.0, 1000.0):
+            # s1 from t = s sin(phi) + c cos(phi): (s1 - s3)/2 = (s1 + s3)/2 sin(phi) + c cos(phi)
+            s1 = (s3 * (1 + np.sin(phi)) + 2 * c * np.cos(phi)) / (1 - np.sin(phi))
+            peaks.append((s1, s3))
+        f = fit(peaks)
+        self.assertAlmostEqual(f["phi_deg"], 30.0, places=9)
+        self.assertAlmostEqual(f["c_Pa"], 100.0, places=6)
+        self.assertLess(f["phi_err_deg"], 1e-6)
 
 
 class Paths(unittest.TestCase):

@@ -60,5 +60,5 @@ endforeach()
 membrane_add_lmp_test(triaxial_paths
   COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-paths && export BASE=${CMAKE_BINARY_DIR}/triaxial-paths STRAIN=0.02 && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh undrained demo ${LMP} && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh meanp demo ${LMP} && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_paths.py ${CMAKE_BINARY_DIR}/triaxial-paths"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/paths
-  PASS_REGEX "Ran 4 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
+  PASS_REGEX "Ran 5 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
 set_tests_properties(triaxial_paths PROPERTIES PROCESSORS 2)
