@@ -18,7 +18,10 @@ COLS = ["step", "strain", "s1", "s3", "p", "q", "du", "epsv", "V", "p0"]
 def read_path(folder):
     """the columns of folder/path.run_c.dat as a dict of arrays"""
     d = np.loadtxt(os.path.join(folder, "path.run_c.dat"), comments="#", ndmin=2)
-    return {c: d[:, k] for k, c in enumerate(COLS)}
+    out = {c: d[:, k] for k, c in enumerate(COLS)}
+    if d.shape[1] > len(COLS):    # the target of sigma_1 (load stress)
+        out["s1t"] = d[:, len(COLS)]
+    return out
 
 
 def windows(e, y, width):

@@ -2,7 +2,9 @@
 # One confinement path of the triaxial test (examples/triaxial/in.path),
 # strain controlled by the upper platen as the paper's run (c):
 #   bash examples/paths/run.sh PATH [SCALE] [/path/to/lmp]
-# PATH strain | undrained | meanp; SCALE demo (default) | small | paper.
+# PATH strain | undrained | meanp | stress (sigma_3 constant, the platen
+# force-controlled: a ramp of sigma_1, in.run -var load stress, until the
+# platen runs away); SCALE demo (default) | small | paper.
 # The paths of a scale share one prepared sample (out-prep-SCALE/, made on
 # the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
 # (strain, sigma_1, sigma_3, p, q, du, eps_v, V), curve.run_c.dat, logs.
@@ -13,11 +15,15 @@
 # a family), and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
-p=${1:?usage: run.sh strain|undrained|meanp [scale] [lmp]}
+p=${1:?usage: run.sh strain|undrained|meanp|stress [scale] [lmp]}
 scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
-case $p in strain|undrained|meanp) ;; *) echo "run.sh: PATH must be strain, undrained or meanp, not $p"; exit 1 ;; esac
+case $p in
+  strain|undrained|meanp) pv="-var path $p" ;;
+  stress) pv="-var load stress" ;;
+  *) echo "run.sh: PATH must be strain, undrained, meanp or stress, not $p"; exit 1 ;;
+esac
 base=${BASE:-$here}
 mkdir -p "$base"
 tag=$scale${SIGMA_C:+-s$SIGMA_C}
@@ -30,4 +36,4 @@ fi
 out=$base/out-$p-$tag
 mkdir -p "$out"
 cp "$prep"/prep.restart "$prep"/prep.vars "$out/"
-OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="-var path $p $sc" bash "$here/../triaxial/run.sh" $scale "$lmp"
+OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="$pv $sc" bash "$here/../triaxial/run.sh" $scale "$lmp"

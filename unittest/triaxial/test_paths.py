@@ -4,7 +4,9 @@ the undrained test keeps the sample's volume within 0.1 % of V0, the
 constant-mean-stress path keeps p within 1 % of p0 (means over 0.5 % of
 strain, and the median), both reach their strain
 with sigma_3 >= 0, and their first percent of strain (short of the chaotic
-horizon) follows the committed demo references within 0.02 in q/p."""
+horizon) follows the committed demo references within 0.02 in q/p; the
+stress-controlled platen holds sigma_1 within 1 % of its ramp and runs away
+within 5 % of the strain-controlled peak."""
 import os, sys, unittest
 import numpy as np
 
@@ -71,6 +73,17 @@ class Paths(unittest.TestCase):
         self.assertLess(s["max_abs_p_rel_window"], 0.01)
         self.assertLess(s["median_abs_p_rel"], 0.01)
         self.assertTrue(np.all(d["s3"] >= 0.0))
+
+    def test_stress_controlled(self):
+        d = read_path(os.path.join(FOLDER, "out-stress-demo"))
+        r = d["s1"] / d["s1t"] - 1.0
+        self.assertGreater(len(r), 20)
+        self.assertLess(np.max(np.abs(r[2:])), 0.01)     # after the first 2 points
+        log = open(os.path.join(FOLDER, "out-stress-demo", "log.run_c")).read()
+        self.assertIn("the platen ran away", log)
+        # it runs away where the strain-controlled test peaks
+        peak = np.max(read_path(os.path.join(PATHS, "reference-strain-demo"))["s1"])
+        self.assertLess(abs(d["s1"][-1] / peak - 1.0), 0.05)
 
     def test_first_percent_as_reference(self):
         for name in ("undrained", "meanp"):
