@@ -51,6 +51,29 @@ def angles(d):
             "psi_max_deg": float(max(psi)) if psi else None}
 
 
+def cycles(d):
+    """the cycles of load cyclic, split at the maxima of the target s1t (the
+    tops of the load): per cycle the axial strain and sigma_1 at its top, the
+    strain accumulated since the last top, the work of sigma_1 per volume
+    over the cycle (the integral of sigma_1 d(eps_1) from top to top, Pa) and
+    its hysteresis part (that work less the mean sigma_1 times the
+    accumulated strain)"""
+    t, e, s1 = d["s1t"], d["strain"], d["s1"]
+    tops = [i for i in range(1, len(t) - 1) if t[i] >= t[i - 1] and t[i] > t[i + 1]]
+    out = []
+    for k, i in enumerate(tops):
+        c = {"top_strain": float(e[i]), "top_s1": float(s1[i])}
+        if k:
+            j = tops[k - 1]
+            de = e[j:i + 1]
+            w = float(np.sum(0.5 * (s1[j:i] + s1[j + 1:i + 1]) * np.diff(de)))
+            c["accumulated_strain"] = float(e[i] - e[j])
+            c["work_Pa"] = w
+            c["hysteresis_Pa"] = w - float(np.mean(s1[j:i + 1])) * c["accumulated_strain"]
+        out.append(c)
+    return out
+
+
 def summary(d):
     """the numbers the tests and the doc page quote"""
     qp = d["q"] / d["p"]

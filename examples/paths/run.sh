@@ -4,7 +4,9 @@
 #   bash examples/paths/run.sh PATH [SCALE] [/path/to/lmp]
 # PATH strain | undrained | meanp | stress (sigma_3 constant, the platen
 # force-controlled: a ramp of sigma_1, in.run -var load stress, until the
-# platen runs away); SCALE demo (default) | small | paper.
+# platen runs away) | cyclic (the same ramp to 1.5 sigma0, then 5 cycles
+# down to sigma0 and up again; in.run -var chi, clo, ncyc); SCALE demo
+# (default) | small | paper.
 # The paths of a scale share one prepared sample (out-prep-SCALE/, made on
 # the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
 # (strain, sigma_1, sigma_3, p, q, du, eps_v, V), curve.run_c.dat, logs.
@@ -12,17 +14,18 @@
 # folder of out-prep-SCALE and out-PATH-SCALE, default this one), SIGMA_C
 # (another confining pressure in Pa for the preparation and the run: the
 # folders get -sSIGMA_C; envelope.py fits the Mohr-Coulomb envelope of such
-# a family), and those of
+# a family), RUNVARS (more in.run options, e.g. "-var ncyc 10"), and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
-p=${1:?usage: run.sh strain|undrained|meanp|stress [scale] [lmp]}
+p=${1:?usage: run.sh strain|undrained|meanp|stress|cyclic [scale] [lmp]}
 scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
 case $p in
   strain|undrained|meanp) pv="-var path $p" ;;
   stress) pv="-var load stress" ;;
-  *) echo "run.sh: PATH must be strain, undrained, meanp or stress, not $p"; exit 1 ;;
+  cyclic) pv="-var load cyclic" ;;
+  *) echo "run.sh: PATH must be strain, undrained, meanp, stress or cyclic, not $p"; exit 1 ;;
 esac
 base=${BASE:-$here}
 mkdir -p "$base"
@@ -36,4 +39,4 @@ fi
 out=$base/out-$p-$tag
 mkdir -p "$out"
 cp "$prep"/prep.restart "$prep"/prep.vars "$out/"
-OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="$pv $sc" bash "$here/../triaxial/run.sh" $scale "$lmp"
+OUT=$out RUNS=c STRAIN=${STRAIN:-0.10} RUNVARS="$pv $sc ${RUNVARS:-}" bash "$here/../triaxial/run.sh" $scale "$lmp"

@@ -13,7 +13,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 PATHS = os.path.join(HERE, "..", "..", "examples", "paths")
 sys.path.insert(0, PATHS)
-from plot_paths import angles, read_path, summary  # noqa: E402
+from plot_paths import angles, cycles, read_path, summary  # noqa: E402
 from envelope import fit  # noqa: E402
 
 FOLDER = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(PATHS)
@@ -84,6 +84,24 @@ class Paths(unittest.TestCase):
         # it runs away where the strain-controlled test peaks
         peak = np.max(read_path(os.path.join(PATHS, "reference-strain-demo"))["s1"])
         self.assertLess(abs(d["s1"][-1] / peak - 1.0), 0.05)
+
+    def test_cyclic(self):
+        d = read_path(os.path.join(FOLDER, "out-cyclic-demo"))
+        c = cycles(d)
+        self.assertEqual(len(c), 6)     # the first loading and ncyc = 5 cycles
+        top = c[0]["top_s1"]
+        for k in c:
+            self.assertLess(abs(k["top_s1"] / top - 1.0), 0.01)
+        for k in c[1:]:
+            self.assertGreater(k["accumulated_strain"], 0.0)
+            self.assertGreater(k["hysteresis_Pa"], 0.0)
+        # the ratchet slows: the last cycle accumulates less than the first
+        self.assertLess(c[-1]["accumulated_strain"], c[1]["accumulated_strain"])
+        # an amplitude the sample cannot take: a clear ERROR, exit 1 (run.sh)
+        log = open(os.path.join(FOLDER, "big", "out-cyclic-demo", "log.run_c")).read()
+        self.assertRegex(log, r"ERROR: in.run: load cyclic: the platen ran away at step \d+, "
+                              r"strain [0-9.]+, cycle 0 \(0: the first loading\): the amplitude "
+                              r"chi 3.0 sigma0 is larger than the sample can take")
 
     def test_first_percent_as_reference(self):
         for name in ("undrained", "meanp"):

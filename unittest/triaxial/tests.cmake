@@ -58,9 +58,11 @@ endforeach()
 # sigma_3 >= 0, the first percent as the committed demo references (q/p
 # within 0.02); the stress-controlled platen (load stress) to its run-away:
 # sigma_1 within 1 % of its target, the run-away within 5 % of the
-# strain-controlled peak
+# strain-controlled peak; load cyclic: 5 cycles complete, the accumulated
+# strain and hysteresis of each, and an amplitude of 3 sigma0 stopped by a
+# clear ERROR
 membrane_add_lmp_test(triaxial_paths
-  COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-paths && export BASE=${CMAKE_BINARY_DIR}/triaxial-paths STRAIN=0.02 && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh undrained demo ${LMP} && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh meanp demo ${LMP} && STRAIN=0.10 bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh stress demo ${LMP} && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_paths.py ${CMAKE_BINARY_DIR}/triaxial-paths"
+  COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-paths && export BASE=${CMAKE_BINARY_DIR}/triaxial-paths STRAIN=0.02 && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh undrained demo ${LMP} && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh meanp demo ${LMP} && STRAIN=0.10 bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh stress demo ${LMP} && bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh cyclic demo ${LMP} && mkdir -p ${CMAKE_BINARY_DIR}/triaxial-paths/big && cp -r ${CMAKE_BINARY_DIR}/triaxial-paths/out-prep-demo ${CMAKE_BINARY_DIR}/triaxial-paths/big/ && ! BASE=${CMAKE_BINARY_DIR}/triaxial-paths/big RUNVARS='-var chi 3.0' bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh cyclic demo ${LMP} && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_paths.py ${CMAKE_BINARY_DIR}/triaxial-paths"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/paths
-  PASS_REGEX "Ran 6 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
+  PASS_REGEX "Ran 7 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
 set_tests_properties(triaxial_paths PROPERTIES PROCESSORS 2)
