@@ -35,6 +35,57 @@ def truncated_normal(rng, n, mean, sd, cut):
     return out[:n]
 
 
+def read_psd(path):
+    """a grain-size distribution file: lines 'diameter(m) cumulative-fraction'
+    (the fraction passing, 0 to 1, rising with the diameter; '#' comments)"""
+    try:
+        d = np.loadtxt(path, comments="#", ndmin=2)
+    except (OSError, ValueError) as e:
+        sys.exit(f"triaxial_sample.py: ERROR: cannot read the grain-size distribution file "
+                 f"{path}: {e}")
+    if d.shape[1] < 2 or d.shape[0] < 2:
+        sys.exit(f"triaxial_sample.py: ERROR: {path}: need two columns (diameter, cumulative "
+                 f"fraction) and at least two lines")
+    x, F = d[:, 0], d[:, 1]
+    if np.any(x <= 0) or np.any(np.diff(x) <= 0) or np.any(np.diff(F) < 0) or F[0] < 0 or \
+            abs(F[-1] - 1.0) > 1e-9:
+        sys.exit(f"triaxial_sample.py: ERROR: {path}: diameters must be > 0 and rising, the "
+                 f"cumulative fraction non-decreasing from >= 0 to 1")
+    return x, F
+
+
+def sample_psd(rng, n, x, F, basis):
+    """n diameters from a cumulative distribution F(x), linear between its
+    points; basis 'mass': F is the fraction of the mass (as a sieve curve),
+    turned into the number distribution (number density = mass density / d^3)
+    on a fine grid; 'number': F is the fraction of the grains"""
+    if basis == "number":
+        return np.interp(rng.random(n), F, x)
+    g = np.linspace(x[0], x[-1], 4001)
+    Fm = np.interp(g, x, F)
+    dn = np.diff(Fm) / (0.5 * (g[1:] + g[:-1])) ** 3
+    Fn = np.concatenate([[0.0], np.cumsum(dn)])
+    Fn /= Fn[-1]
+    return np.interp(rng.random(n), Fn, g)
+
+
+def diameters(rng, a):
+    """the grains' diameters of the arguments a: --distribution gauss (the
+    paper's, --mean --sd --cut), uniform (--dmin --dmax), or psd (--psd FILE,
+    --psd-basis mass|number)"""
+    if a.distribution == "gauss":
+        return truncated_normal(rng, a.grains, a.mean, a.sd, a.cut)
+    if a.distribution == "uniform":
+        if not (0 < a.dmin < a.dmax):
+            sys.exit(f"triaxial_sample.py: ERROR: uniform needs 0 < --dmin < --dmax, not "
+                     f"{a.dmin}, {a.dmax}")
+        return rng.uniform(a.dmin, a.dmax, a.grains)
+    if not a.psd:
+        sys.exit("triaxial_sample.py: ERROR: --distribution psd needs --psd FILE")
+    x, F = read_psd(a.psd)
+    return sample_psd(rng, a.grains, x, F, a.psd_basis)
+
+
 def place(rng, diam, rc, hc, max_overlap, maxtry):
     n = diam.size
     dmax = diam.max()
@@ -113,6 +164,15 @@ def main():
     p.add_argument("--mean", type=float, default=0.9e-3)
     p.add_argument("--sd", type=float, default=0.025e-3)
     p.add_argument("--cut", type=float, default=4.0, help="truncation in sd")
+    p.add_argument("--distribution", choices=["gauss", "uniform", "psd"], default="gauss",
+                   help="gauss (--mean, --sd, --cut: the paper's), uniform (--dmin, --dmax), "
+                        "psd (--psd FILE)")
+    p.add_argument("--dmin", type=float, default=0.0)
+    p.add_argument("--dmax", type=float, default=0.0)
+    p.add_argument("--psd", type=str, default=None,
+                   help="grain-size distribution file: diameter (m), cumulative fraction")
+    p.add_argument("--psd-basis", choices=["mass", "number"], default="mass",
+                   help="the file's fraction: of the mass (a sieve curve, default) or of the grains")
     p.add_argument("--density", type=float, default=7.5e3)
     p.add_argument("--max-overlap", type=float, default=0.01)
     p.add_argument("--maxtry", type=int, default=100000)
@@ -125,7 +185,7 @@ def main():
     a = p.parse_args()
 
     rng = np.random.default_rng(a.seed)
-    diam = truncated_normal(rng, a.grains, a.mean, a.sd, a.cut)
+    diam = diameters(rng, a)
     pos = place(rng, diam, a.radius, a.height, a.max_overlap, a.maxtry)
     worst = max_rel_overlap(pos, diam)
     vol = np.sum(np.pi / 6 * diam ** 3)
@@ -138,7 +198,9 @@ def main():
         box = [-m, m, -m, m, -1e-3, a.height + 1e-3]
     with open(a.output, "w") as f:
         f.write(f"LAMMPS data file: triaxial grains, N={a.grains} Rc={a.radius} Hc={a.height} "
-                f"d={a.mean}+-{a.sd} seed={a.seed} (tools/triaxial_sample.py)\n\n")
+                + (f"d={a.mean}+-{a.sd}" if a.distribution == "gauss" else
+                   f"d {a.distribution} {a.psd or ''} {a.dmin or ''} {a.dmax or ''}".strip())
+                + f" seed={a.seed} (tools/triaxial_sample.py)\n\n")
         f.write(f"{a.grains} atoms\n{a.atom_types} atom types\n0 bonds\n{a.bond_types} bond types\n\n")
         f.write(f"{box[0]:.10g} {box[1]:.10g} xlo xhi\n{box[2]:.10g} {box[3]:.10g} ylo yhi\n"
                 f"{box[4]:.10g} {box[5]:.10g} zlo zhi\n\n")

@@ -14,7 +14,10 @@
 # folder of out-prep-SCALE and out-PATH-SCALE, default this one), SIGMA_C
 # (another confining pressure in Pa for the preparation and the run: the
 # folders get -sSIGMA_C; envelope.py fits the Mohr-Coulomb envelope of such
-# a family), RUNVARS (more in.run options, e.g. "-var ncyc 10"), and those of
+# a family), RUNVARS and PREPVARS (more in.run and in.prepare options, e.g.
+# "-var ncyc 10", "-var mu_prep 0.3" for a looser sample: give such a sample
+# its own BASE), NGRAINS, DIST, PSD (your own grains: examples/triaxial/gen.sh),
+# and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
 p=${1:?usage: run.sh strain|undrained|meanp|stress|cyclic [scale] [lmp]}
@@ -33,7 +36,7 @@ tag=$scale${SIGMA_C:+-s$SIGMA_C}
 sc=${SIGMA_C:+-var sigma_c $SIGMA_C}
 prep=$base/out-prep-$tag
 if [ ! -f "$prep/prep.restart" ]; then
-  OUT=$prep STRAIN=0 RUNS=c PREPVARS="$sc" bash "$here/../triaxial/run.sh" $scale "$lmp" > "$prep.log" 2>&1 \
+  OUT=$prep STRAIN=0 RUNS=c PREPVARS="$sc ${PREPVARS:-}" bash "$here/../triaxial/run.sh" $scale "$lmp" > "$prep.log" 2>&1 \
     || { tail -5 "$prep.log"; exit 1; }
 fi
 out=$base/out-$p-$tag
