@@ -17,9 +17,13 @@ COLS = ["step", "strain", "s1", "s3", "p", "q", "du", "epsv", "V", "p0"]
 
 def read_path(folder):
     """the columns of folder/path.run_c.dat as a dict of arrays"""
-    d = np.loadtxt(os.path.join(folder, "path.run_c.dat"), comments="#", ndmin=2)
+    rows = [line.split() for line in open(os.path.join(folder, "path.run_c.dat"))
+            if line.strip() and not line.startswith("#")]
+    # a run continued by a later in.run may have written more columns
+    n = min(len(r) for r in rows)
+    d = np.array([[float(v) for v in r[:n]] for r in rows])
     out = {c: d[:, k] for k, c in enumerate(COLS)}
-    if d.shape[1] > len(COLS):    # the target of sigma_1 (load stress)
+    if n > len(COLS):    # the target of sigma_1 (load stress)
         out["s1t"] = d[:, len(COLS)]
     return out
 
