@@ -10,6 +10,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOOLS = os.path.join(HERE, "..", "..", "tools")
 sys.path.insert(0, TOOLS)
 import triaxial_sample as ts  # noqa: E402
+import triaxial_fabric as tf  # noqa: E402
 
 N = 20000
 KS = 1.63 / np.sqrt(N)    # the 99 % Kolmogorov-Smirnov bound
@@ -82,6 +83,22 @@ class Sample(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("triaxial_sample.py: ERROR:", r.stderr)
             self.assertIn(msg, r.stderr)
+
+
+class Fabric(unittest.TestCase):
+    def test_known_anisotropy(self):
+        # normals of density (1 + a (3 cos^2 - 1)/2)/(4 pi), by rejection;
+        # the estimate's sd for n normals is about 7.5 * 0.3 / sqrt(n)
+        rng = np.random.default_rng(7)
+        for a in (0.0, 0.4, -0.3):
+            v = rng.normal(size=(400000, 3))
+            v /= np.linalg.norm(v, axis=1)[:, None]
+            w = 1 + a * (3 * v[:, 2] ** 2 - 1) / 2
+            keep = rng.random(len(v)) * (1 + abs(a)) < w
+            n = v[keep]
+            phi, est = tf.fabric(n * rng.uniform(0.5, 2.0, size=(len(n), 1)))    # any length
+            self.assertAlmostEqual(np.trace(phi), 1.0, places=12)
+            self.assertLess(abs(est - a), 4 * 7.5 * 0.3 / np.sqrt(len(n)), a)
 
 
 if __name__ == "__main__":

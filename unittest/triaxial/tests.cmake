@@ -35,12 +35,13 @@ set_tests_properties(triaxial_demo PROPERTIES PROCESSORS 2)
 #               within the sampling error
 #   sample      tools/triaxial_sample.py's own grains: uniform and
 #               grain-size-distribution files (by number, by mass) within the
-#               Kolmogorov-Smirnov bound, the default unchanged, bad files an ERROR
+#               Kolmogorov-Smirnov bound, the default unchanged, bad files an ERROR;
+#               tools/triaxial_fabric.py on normals of a known anisotropy
 #   references  the committed reference outputs: every curve starts at
 #               1.00 +- 0.02 with >= 20 points below 0.5 %, the paper-scale
 #               and energy runs reach 25 %, no log has "Unused restart file",
 #               a lost atom or a capped preparation stage
-foreach(_t morphology:3 analysis:6 ensemble:8 packing:1 sample:5 references:3)
+foreach(_t morphology:3 analysis:6 ensemble:8 packing:1 sample:6 references:3)
   string(REPLACE ":" ";" _tn ${_t})
   list(GET _tn 0 _name)
   list(GET _tn 1 _n)
