@@ -12,20 +12,16 @@ import json, os, sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_paths import read_path  # noqa: E402
+from plot_paths import read_path, windows  # noqa: E402
 
 
 def peak(d, width=0.005):
     """mean s1, s3 over the window of the largest mean sin(phi)"""
     e = d["strain"]
-    sphi = (d["s1"] - d["s3"]) / (d["s1"] + d["s3"])
-    best, pk = -1.0, None
-    for a in np.arange(0.0, e[-1], width):
-        m = (e >= a) & (e < a + width)
-        if np.any(m) and sphi[m].mean() > best:
-            best, pk = sphi[m].mean(), (float(d["s1"][m].mean()), float(d["s3"][m].mean()),
-                                        float(a + width / 2))
-    return pk
+    a, sphi = windows(e, (d["s1"] - d["s3"]) / (d["s1"] + d["s3"]), width, starts=True)
+    k = int(np.argmax(sphi))
+    return (float(windows(e, d["s1"], width)[k]), float(windows(e, d["s3"], width)[k]),
+            float(a[k] + width / 2))
 
 
 def fit(peaks):

@@ -28,10 +28,12 @@ def read_path(folder):
     return out
 
 
-def windows(e, y, width):
-    """means of y over consecutive windows [a, a + width) of e"""
-    return np.array([y[(e >= a) & (e < a + width)].mean() for a in np.arange(0.0, e[-1], width)
-                     if np.any((e >= a) & (e < a + width))])
+def windows(e, y, width, starts=False):
+    """means of y over consecutive windows [a, a + width) of e (starts: also
+    the windows' a)"""
+    a = np.array([a for a in np.arange(0.0, e[-1], width) if np.any((e >= a) & (e < a + width))])
+    m = np.array([y[(e >= b) & (e < b + width)].mean() for b in a])
+    return (a, m) if starts else m
 
 
 def angles(d):
