@@ -63,7 +63,10 @@ def cycles(d):
     strain accumulated since the last top, the work of sigma_1 per volume
     over the cycle (the integral of sigma_1 d(eps_1) from top to top, Pa) and
     its hysteresis part (that work less the mean sigma_1 times the
-    accumulated strain)"""
+    accumulated strain).  Strain-controlled cycles (cycle strain: no target
+    of sigma_1, s1t 0 or absent): strain_cycles()"""
+    if "s1t" not in d or not np.any(d["s1t"]):
+        return strain_cycles(d)
     t, e, s1 = d["s1t"], d["strain"], d["s1"]
     tops = [i for i in range(1, len(t) - 1) if t[i] >= t[i - 1] and t[i] > t[i + 1]]
     out = []
@@ -77,6 +80,41 @@ def cycles(d):
             c["work_Pa"] = w
             c["hysteresis_Pa"] = w - float(np.mean(s1[j:i + 1])) * c["accumulated_strain"]
         out.append(c)
+    return out
+
+
+def strain_cycles(d):
+    """the cycles of load cyclic with cycle strain (in.run): the first loading
+    to its top (the first maximum of the axial strain), then each cycle from a
+    top down to the next minimum (the bottom) and up again until the strain
+    is back at the top's: sigma_1 at the top (the largest of the three
+    200-step averages about it) and at the bottom, the secant
+    modulus of the reloading (sigma_1 at the top's strain on the way back up
+    less sigma_1 at the bottom, over their strain difference, Pa), and the
+    work of sigma_1 per volume around the closed strain loop, the integral of
+    sigma_1 d(eps_1) (Pa: the energy dissipated per cycle and volume)"""
+    e, s1 = d["strain"], d["s1"]
+    tops = [i for i in range(1, len(e) - 1) if e[i] >= e[i - 1] and e[i] > e[i + 1]]
+    # sigma_1 at a top: the largest of the three averages about it (the one
+    # at the turn also averages the first steps of the unloading)
+    top = lambda i: float(np.max(s1[i - 1:i + 2]))
+    out = [{"top_strain": float(e[tops[0]]), "top_s1": top(tops[0])}] if tops else []
+    for k, i in enumerate(tops):
+        nxt = tops[k + 1] if k + 1 < len(tops) else len(e)
+        b = i + int(np.argmin(e[i:nxt]))
+        up = np.nonzero(e[b:] >= e[i])[0]
+        if b == i or not len(up):
+            break    # the last unloading did not close
+        j = b + int(up[0])
+        # sigma_1 at the top's strain on the way up (between j - 1 and j)
+        s1j = float(np.interp(e[i], e[j - 1:j + 1], s1[j - 1:j + 1]))
+        w = float(np.sum(0.5 * (s1[i:j] + s1[i + 1:j + 1]) * np.diff(e[i:j + 1])))
+        w -= (e[j] - e[i]) * 0.5 * (s1j + s1[j])    # back to exactly the top's strain
+        out.append({"top_strain": float(e[i]), "top_s1": top(i),
+                    "bottom_strain": float(e[b]), "bottom_s1": float(s1[b]),
+                    "reload_s1": s1j,
+                    "secant_modulus_Pa": (s1j - float(s1[b])) / (float(e[i]) - float(e[b])),
+                    "work_Pa": w})
     return out
 
 

@@ -5,7 +5,9 @@
 # PATH strain | undrained | meanp | stress (sigma_3 constant, the platen
 # force-controlled: a ramp of sigma_1, in.run -var load stress, until the
 # platen runs away) | cyclic (the same ramp to 1.5 sigma0, then 5 cycles
-# down to sigma0 and up again; in.run -var chi, clo, ncyc); SCALE demo
+# down to sigma0 and up again; in.run -var chi, clo, ncyc) | cyclic-strain
+# (strain-controlled: up to ehi, 5 cycles down to elo and up again, then on
+# to STRAIN; in.run -var cycle strain, ehi, elo, ncyc); SCALE demo
 # (default) | small | paper.
 # The paths of a scale share one prepared sample (out-prep-SCALE/, made on
 # the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
@@ -20,7 +22,7 @@
 # and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
-p=${1:?usage: run.sh strain|undrained|meanp|stress|cyclic [scale] [lmp]}
+p=${1:?usage: run.sh strain|undrained|meanp|stress|cyclic|cyclic-strain [scale] [lmp]}
 scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
@@ -28,7 +30,8 @@ case $p in
   strain|undrained|meanp) pv="-var path $p" ;;
   stress) pv="-var load stress" ;;
   cyclic) pv="-var load cyclic" ;;
-  *) echo "run.sh: PATH must be strain, undrained, meanp, stress or cyclic, not $p"; exit 1 ;;
+  cyclic-strain) pv="-var load cyclic -var cycle strain" ;;
+  *) echo "run.sh: PATH must be strain, undrained, meanp, stress, cyclic or cyclic-strain, not $p"; exit 1 ;;
 esac
 base=${BASE:-$here}
 mkdir -p "$base"

@@ -6,7 +6,9 @@ strain, and the median), both reach their strain
 with sigma_3 >= 0, and their first percent of strain (short of the chaotic
 horizon) follows the committed demo references within 0.02 in q/p; the
 stress-controlled platen holds sigma_1 within 1 % of its ramp and runs away
-within 5 % of the strain-controlled peak."""
+within 5 % of the strain-controlled peak; the strain-controlled cycles reach
+their turning points, each loop dissipates, and bad cycle bounds are an
+ERROR."""
 import os, sys, unittest
 import numpy as np
 
@@ -102,6 +104,39 @@ class Paths(unittest.TestCase):
         self.assertRegex(log, r"ERROR: in.run: load cyclic: the platen ran away at step \d+, "
                               r"strain [0-9.]+, cycle 0 \(0: the first loading\): the amplitude "
                               r"chi 3.0 sigma0 is larger than the sample can take")
+
+    def test_cyclic_strain(self):
+        d = read_path(os.path.join(FOLDER, "out-cyclic-strain-demo"))
+        self.assertGreaterEqual(d["strain"][-1], STRAIN - 5e-4)    # then on to STRAIN
+        c = cycles(d)
+        self.assertEqual(len(c), 6)     # the first loading and ncyc = 5 cycles
+        for k in c:     # the tops at ehi = 1 %, less at most one 200-step average
+            self.assertLess(abs(k["top_strain"] - 0.01), 3e-4)
+        for k in c[1:]:
+            self.assertLess(abs(k["bottom_strain"] - 0.005), 3e-4)    # elo
+            self.assertGreater(k["work_Pa"], 0.0)    # a loop that dissipates
+            self.assertGreater(k["secant_modulus_Pa"], 0.0)
+            self.assertGreater(k["bottom_s1"], 0.0)
+        log = open(os.path.join(FOLDER, "bad", "out-cyclic-strain-demo", "log.run_c")).read()
+        self.assertIn("ERROR: in.run: load cyclic with cycle strain needs strain_max >= ehi > elo "
+                      "and ncyc >= 1 (ehi 0.01, elo 0.02, ncyc 5, strain_max 0.02)", log)
+
+    def test_strain_cycles_synthetic(self):
+        # a parallelogram loop: sigma_1 = 1e3 + 2e5 eps +- h (+h loading, -h
+        # unloading) between 0.5 % and 1 %: the work per cycle is 2 h 0.005
+        h, up = 10.0, lambda a, b: np.linspace(a, b, 201)[1:]
+        e = np.concatenate([up(0.0, 0.01)] + [np.concatenate([up(0.01, 0.005), up(0.005, 0.01)])] * 3
+                           + [up(0.01, 0.02)])
+        sign = np.concatenate([np.ones(200)] + [np.concatenate([-np.ones(200), np.ones(200)])] * 3
+                              + [np.ones(200)])
+        c = cycles({"strain": e, "s1": 1e3 + 2e5 * e + h * sign})
+        self.assertEqual(len(c), 4)
+        for k in c[1:]:
+            # less the two trapezoids across the jumps of 2 h at the turns
+            self.assertAlmostEqual(k["work_Pa"], 2 * h * 0.005 - 2 * h * 0.005 / 200, delta=1e-12)
+            # from the bottom (unloading, -h) to the top's strain (loading, +h)
+            self.assertAlmostEqual(k["secant_modulus_Pa"], 2e5 + 2 * h / 0.005, delta=1e-6 * 2e5)
+            self.assertAlmostEqual(k["bottom_strain"], 0.005, places=12)
 
     def test_first_percent_as_reference(self):
         for name in ("undrained", "meanp"):
