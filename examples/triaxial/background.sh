@@ -12,7 +12,7 @@
 # OUT (output folder, default out-<scale>), SEED (the grains' placement),
 # PREP_VARS (-var options for in.prepare, e.g. "-var v_switch 1e-3").
 # Each launch runs, from out-<scale>/frozen/<launch>/, copies of in.prepare,
-# in.run, the files they include (in.seal, in.tshare, in.guard, scale.<scale>) and the
+# in.run, the files they include (in.seal, in.tshare, in.pair, in.guard, scale.<scale>) and the
 # parameter file, frozen at the launch (LAMMPS rereads its input file at every
 # "jump SELF" and a resumed stage includes in.seal again, so an edit of the
 # inputs must not reach a running job) and writes numbered logs

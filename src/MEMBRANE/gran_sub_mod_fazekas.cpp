@@ -41,6 +41,9 @@ GranSubModNormalFazekas::GranSubModNormalFazekas(GranularModel *gm, LAMMPS *lmp)
     GranSubModNormal(gm, lmp), k(0.0)
 {
   num_coeffs = 2;
+  // the overlap, for pair granular's single() (after its 12 values: p13 of
+  // compute pair/local), as pair gran/fazekas/history gives it (p6)
+  nsvector = 1;
 }
 
 void GranSubModNormalFazekas::coeffs_to_local()
@@ -54,6 +57,7 @@ void GranSubModNormalFazekas::coeffs_to_local()
 
 double GranSubModNormalFazekas::calculate_forces()
 {
+  if (gm->calculate_svector) gm->svector[index_svector] = gm->delta;
   // elastic part; damping fazekas adds the rest and clamps the sum
   return MembraneContact::normal_force(k, 0.0, gm->delta, 0.0);
 }

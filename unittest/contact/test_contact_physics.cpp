@@ -520,3 +520,53 @@ TEST(ContactPhysics, SingleForComputePairLocal)
   }
   EXPECT_NEAR(fof(l, 1)[0], ft, 1e-12 * fn);
 }
+
+namespace {
+// two grains touching along z at the overlap delta0 (positions not
+// integrated), rolling on each other without sliding (omega_x = +w on the
+// upper, -w on the lower: equal velocities at the contact point), through
+// pair granular with the fazekas sub-models and LAMMPS's rolling sds
+// (kroll, groll 0, muroll); the x torque on the upper grain after each step
+std::vector<double> roll(double kroll, double muroll, int nsteps, double &fn, double &ov)
+{
+  Lmp l(MPI_COMM_SELF);
+  l.cmd(scene("pair_style granular\npair_coeff * * fazekas 1e6 0 damping fazekas tangential "
+              "fazekas 1e4 0 0.5 rolling sds " +
+              num(kroll) + " 0 " + num(muroll)));
+  const double delta0 = 2e-6, w = 2.0;
+  l.cmd("create_atoms 1 single 0 0 " + num(R - delta0) + " units box");
+  l.cmd("create_atoms 1 single 0 0 " + num(-R) + " units box");
+  l.cmd("set type 1 diameter " + num(D) + "\nset type 1 density " + num(RHO));
+  l.cmd("set atom 1 omega " + num(w) + " 0 0\nset atom 2 omega " + num(-w) + " 0 0");
+  l.cmd("compute pl all pair/local p13\ncompute ov all reduce max c_pl inputs local");
+  l.cmd("thermo_style custom step c_ov\ntimestep 1e-6\nrun 0 post no");
+  std::vector<double> tq;
+  for (int k = 0; k < nsteps; k++) {
+    l.cmd("run 1 pre no post no");
+    tq.push_back(tqof(l, 1)[0]);
+  }
+  fn = fof(l, 1)[2];
+  ov = l.var("c_ov");
+  return tq;
+}
+}    // namespace
+
+TEST(ContactPhysics, RollingResistanceWithTheFazekasLaw)
+{
+  // the spins stay (no integrator): the rolling displacement grows by
+  // Reff * 2w * dt per step, its spring torque -Reff kroll xi, until the
+  // torque reaches its cap Reff muroll F_n (F_n = kn delta0^(3/2)); no
+  // tangential force (pure rolling), so the torque is the rolling one alone
+  const double delta0 = 2e-6, w = 2.0, dt = 1e-6, reff = 0.5 * R, kroll = 1e4, mur = 0.1;
+  double fn = 0.0, ov = 0.0;
+  const auto tq = roll(kroll, mur, 400, fn, ov);
+  EXPECT_NEAR(ov, delta0, 1e-15) << "p13 of pair granular: the fazekas normal model's overlap";
+  EXPECT_NEAR(std::abs(fn), KN * std::pow(delta0, 1.5), 1e-9 * std::abs(fn));
+  const double cap = reff * mur * std::abs(fn);
+  for (int k = 0; k < 10; k++) {    // the spring: |tau| = Reff kroll Reff 2w dt (k + 1)
+    const double xi = reff * 2.0 * w * dt * (k + 1);
+    ASSERT_LT(reff * kroll * xi, cap);
+    EXPECT_NEAR(tq[k], -reff * kroll * xi, 1e-9 * reff * kroll * xi) << "step " << k + 1;
+  }
+  EXPECT_NEAR(tq.back(), -cap, 1e-9 * cap) << "the torque at its cap Reff muroll F_n";
+}

@@ -71,3 +71,13 @@ membrane_add_lmp_test(triaxial_paths
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/paths
   PASS_REGEX "Ran 9 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
 set_tests_properties(triaxial_paths PROPERTIES PROCESSORS 2)
+
+# Rolling resistance (examples/triaxial/in.pair, -var rolling sds): a demo
+# sample prepared and run to 1 % with it, the rolling sub-model in the law of
+# the pair and the platens, the void ratio's start, and a run with another
+# rolling than the preparation's stopped by a clear ERROR (test_rolling.py)
+membrane_add_lmp_test(triaxial_rolling
+  COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/triaxial-rolling && export BASE=${CMAKE_BINARY_DIR}/triaxial-rolling STRAIN=0.01 && PREPVARS='-var rolling sds' bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh strain demo ${LMP} && mkdir -p ${CMAKE_BINARY_DIR}/triaxial-rolling/none && cp -r ${CMAKE_BINARY_DIR}/triaxial-rolling/out-prep-demo ${CMAKE_BINARY_DIR}/triaxial-rolling/none/ && ! BASE=${CMAKE_BINARY_DIR}/triaxial-rolling/none RUNVARS='-var rolling none' bash ${CMAKE_SOURCE_DIR}/examples/paths/run.sh strain demo ${LMP} && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_rolling.py ${CMAKE_BINARY_DIR}/triaxial-rolling"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/examples/paths
+  PASS_REGEX "Ran 3 tests.*OK" FAIL_REGEX "FAIL|Error|ERROR|nan|Lost atoms|Unused restart file" LABELS "triaxial;demo" TIMEOUT 900)
+set_tests_properties(triaxial_rolling PROPERTIES PROCESSORS 2)
