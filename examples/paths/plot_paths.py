@@ -23,8 +23,11 @@ def read_path(folder):
     n = min(len(r) for r in rows)
     d = np.array([[float(v) for v in r[:n]] for r in rows])
     out = {c: d[:, k] for k, c in enumerate(COLS)}
-    if n > len(COLS):    # the target of sigma_1 (load stress)
-        out["s1t"] = d[:, len(COLS)]
+    # the target of sigma_1 (load stress) and the void ratio, in files that
+    # have them
+    for k, c in enumerate(["s1t", "e"]):
+        if n > len(COLS) + k:
+            out[c] = d[:, len(COLS) + k]
     return out
 
 
@@ -132,7 +135,8 @@ def summary(d):
             "max_abs_p_rel_window": float(np.max(np.abs(win))),
             "qp_peak": float(qp[k]), "strain_at_qp_peak": float(d["strain"][k]),
             "qp_last": float(qp[-1]), "du_last": float(d["du"][-1]),
-            "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1]), **angles(d)}
+            "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1]), **angles(d),
+            **({"e_first": float(d["e"][0]), "e_last": float(d["e"][-1])} if "e" in d else {})}
 
 
 def main(folders):
