@@ -2,7 +2,8 @@
 # One confinement path of the triaxial test (examples/triaxial/in.path),
 # strain controlled by the upper platen as the paper's run (c):
 #   bash examples/paths/run.sh PATH [SCALE] [/path/to/lmp]
-# PATH strain | undrained | meanp | stress (sigma_3 constant, the platen
+# PATH strain | undrained | meanp | custom (sigma_3 from the formula in
+# S3FORMULA, in.path) | stress (sigma_3 constant, the platen
 # force-controlled: a ramp of sigma_1, in.run -var load stress, until the
 # platen runs away) | cyclic (the same ramp to 1.5 sigma0, then 5 cycles
 # down to sigma0 and up again; in.run -var chi, clo, ncyc) | cyclic-strain
@@ -22,16 +23,17 @@
 # and those of
 # examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
 set -e
-p=${1:?usage: run.sh strain|undrained|meanp|stress|cyclic|cyclic-strain [scale] [lmp]}
+p=${1:?usage: run.sh strain|undrained|meanp|custom|stress|cyclic|cyclic-strain [scale] [lmp]}
 scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
 case $p in
   strain|undrained|meanp) pv="-var path $p" ;;
+  custom) pv="-var path custom -var s3formula ${S3FORMULA:?path custom needs S3FORMULA, an equal-style formula of sigma_3 without spaces}" ;;
   stress) pv="-var load stress" ;;
   cyclic) pv="-var load cyclic" ;;
   cyclic-strain) pv="-var load cyclic -var cycle strain" ;;
-  *) echo "run.sh: PATH must be strain, undrained, meanp, stress, cyclic or cyclic-strain, not $p"; exit 1 ;;
+  *) echo "run.sh: PATH must be strain, undrained, meanp, custom, stress, cyclic or cyclic-strain, not $p"; exit 1 ;;
 esac
 base=${BASE:-$here}
 mkdir -p "$base"

@@ -121,6 +121,20 @@ class Paths(unittest.TestCase):
         self.assertIn("ERROR: in.run: load cyclic with cycle strain needs strain_max >= ehi > elo "
                       "and ncyc >= 1 (ehi 0.01, elo 0.02, ncyc 5, strain_max 0.02)", log)
 
+    def test_custom(self):
+        # sigma_3 = 500 (1 + 0.2 sin(2 pi t / 0.5 s)); each line averages the
+        # steps N-190, ..., N (every 10th): its centre is N - 95
+        d = read_path(os.path.join(FOLDER, "out-custom-demo"))
+        self.assertGreaterEqual(d["strain"][-1], STRAIN - 5e-4)
+        t = (d["step"] - 95) * 3e-6
+        f = 500 * (1 + 0.2 * np.sin(2 * np.pi * t / 0.5))
+        self.assertLess(np.max(np.abs(d["s3"] - f)), 1e-3)
+        self.assertGreater(np.max(d["s3"]) - np.min(d["s3"]), 40.0)    # it moved
+        log = open(os.path.join(FOLDER, "neg", "out-custom-demo", "log.run_c")).read()
+        self.assertRegex(log, r"ERROR: Fix halt condition for fix-id s3_below_zero met on step 1667 ")
+        log = open(os.path.join(FOLDER, "sigc", "out-strain-demo", "log.run_c")).read()
+        self.assertIn("ERROR: in.run: the confining pressure sigma_c must be > 0, not -5", log)
+
     def test_strain_cycles_synthetic(self):
         # a parallelogram loop: sigma_1 = 1e3 + 2e5 eps +- h (+h loading, -h
         # unloading) between 0.5 % and 1 %: the work per cycle is 2 h 0.005
