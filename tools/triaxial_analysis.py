@@ -44,6 +44,8 @@ sigma0, f0, f0mem, F0, ...).  Writes into OUTDIR:
                     [about x, about y], grains_outside_max; ratio_at_S,
                     epsv_at_S (interpolated, S = 0.01 0.02 0.05 0.10 0.15
                     0.20 0.25, where the curve reaches S - 0.001);
+                    epsv_inner_at_S (the same of the volume inside the
+                    membrane's inner side, epsv_inner(); with prep.vars);
                     start_ratio (sigma/sigma0 of the curve's first point,
                     the average over the first nfine steps of the run,
                     strain about 0); points_below_0.005
@@ -376,6 +378,17 @@ def curve_numbers(c):
     return out
 
 
+def epsv_inner(c, H0, V0, d_node):
+    """the volumetric strain of the volume inside the membrane's inner side,
+    pi H (R_eq - d_node/2)^2 with R_eq = sqrt(V/(pi H)), H = H0 (1 - strain):
+    the grains' and pores' volume (the curve's epsv is the node surface's,
+    which includes a shell of the nodes' radius that shrinks with the
+    membrane's area as the sample shortens)"""
+    r = 0.5 * d_node
+    inner = lambda V, H: np.pi * H * (np.sqrt(V / (np.pi * H)) - r) ** 2
+    return 1.0 - inner(c["V"], H0 * (1.0 - c["strain"])) / inner(V0, H0)
+
+
 def scale_of(H0):
     """the scale s: H0/0.046 rounded to the nearest of SCALES"""
     if not H0:
@@ -487,6 +500,9 @@ def main(argv=None):
             if c["strain"].max() >= s - 1e-3:
                 r[f"ratio_at_{s:.2f}"] = float(np.interp(s, c["strain"], c["ratio"]))
                 r[f"epsv_at_{s:.2f}"] = float(np.interp(s, c["strain"], c["epsv"]))
+                if "V" in c and all(k in pv for k in ("H0", "V0")):
+                    ein = epsv_inner(c, pv["H0"], pv["V0"], par.get("d_node", 1e-3))
+                    r[f"epsv_inner_at_{s:.2f}"] = float(np.interp(s, c["strain"], ein))
         r.update(curve_numbers(c))
         mc = mohr_coulomb(c["sigma"][i], sigma_c, ks, Rm)
         mc["scale"] = scale

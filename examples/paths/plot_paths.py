@@ -8,7 +8,9 @@ the largest |eps_v| (undrained: the servo's volume error); |p/p0 - 1| (meanp;
 p0 the mean stress at the start): largest and median of the file's values
 (200-step averages) and largest mean over windows of 0.5 % of axial strain;
 the peak and final q/p; the peak and late friction angles and the largest
-dilatancy angle (angles())."""
+dilatancy angle (angles()).
+    /usr/bin/python3 examples/paths/plot_paths.py --cycles PNG FOLDER ...
+plots sigma_1 against the axial strain of each folder (the cyclic paths)."""
 import json, os, sys
 import numpy as np
 
@@ -28,7 +30,54 @@ def read_path(folder):
     for k, c in enumerate(["s1t", "e"]):
         if n > len(COLS) + k:
             out[c] = d[:, len(COLS) + k]
+    if "e" not in out:
+        e = void_ratio(folder, out)
+        if e is not None:
+            out["e"] = e
+    # the relative change of the volume inside the membrane's inner side,
+    # (1 + e)/(1 + e0) - 1 with e0 = 1/f0mem - 1 the prepared one (what the
+    # undrained servo holds; epsv is the node surface's)
+    p = prep_numbers(folder)
+    if "e" in out and p is not None:
+        out["vin_rel"] = (1.0 + out["e"]) * p["f0mem"] - 1.0
     return out
+
+
+def prep_numbers(folder):
+    """H0, V0, f0mem and d_node of the run in folder: from its prep.vars and
+    the parameter file, or from the LAMMPS log (logs/log.run_c[.gz] or
+    log.run_c), which echoes both; None where not found"""
+    import gzip, re
+    texts = []
+    for f in ("prep.vars", "log.run_c", os.path.join("logs", "log.run_c"),
+              os.path.join("logs", "log.run_c.gz")):
+        q = os.path.join(folder, f)
+        if os.path.isfile(q):
+            texts.append((gzip.open(q, "rt") if q.endswith(".gz") else open(q)).read())
+    texts.append(open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                   "potentials", "fazekas2005.params")).read())
+    out = {}
+    for k in ("H0", "V0", "f0mem", "d_node"):
+        for t in texts:
+            m = re.search(r"^variable\s+%s\s+(?:equal|index)\s+(\S+)" % k, t, re.M)
+            if m:
+                out[k] = float(m.group(1))
+                break
+    return out if len(out) == 4 else None
+
+
+def void_ratio(folder, d):
+    """the void ratio of in.run's path file (its 12th column) for a file
+    written without it: e = pi H (R_eq - d_node/2)^2 / V_s - 1, R_eq =
+    sqrt(V/(pi H)), H = H0 (1 - strain), V_s = f0mem pi (R_eq0 - d_node/2)^2
+    H0 (in.prepare's f0mem); None without the preparation's numbers"""
+    p = prep_numbers(folder)
+    if p is None:
+        return None
+    r = 0.5 * p["d_node"]
+    inner = lambda V, H: np.pi * H * (np.sqrt(V / (np.pi * H)) - r) ** 2
+    vs = p["f0mem"] * inner(p["V0"], p["H0"])
+    return inner(d["V"], p["H0"] * (1.0 - d["strain"])) / vs - 1.0
 
 
 def windows(e, y, width, starts=False):
@@ -136,7 +185,8 @@ def summary(d):
             "qp_peak": float(qp[k]), "strain_at_qp_peak": float(d["strain"][k]),
             "qp_last": float(qp[-1]), "du_last": float(d["du"][-1]),
             "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1]), **angles(d),
-            **({"e_first": float(d["e"][0]), "e_last": float(d["e"][-1])} if "e" in d else {})}
+            **({"e_first": float(d["e"][0]), "e_last": float(d["e"][-1])} if "e" in d else {}),
+            **({"max_abs_vin_rel": float(np.max(np.abs(d["vin_rel"])))} if "vin_rel" in d else {})}
 
 
 def main(folders):
@@ -166,7 +216,27 @@ def main(folders):
     print("wrote", png)
 
 
+def plot_cycles(folders, png):
+    """sigma_1 against the axial strain of cyclic paths (--cycles PNG)"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, len(folders), figsize=(5 * len(folders), 4), squeeze=False)
+    for a, f in zip(ax[0], folders):
+        d = read_path(f)
+        a.plot(100 * d["strain"], d["s1"], lw=0.8)
+        a.set_title(os.path.basename(os.path.normpath(f)), fontsize=9)
+        a.set_xlabel("axial strain (%)")
+        a.set_ylabel("sigma_1 (Pa)")
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+    print("wrote", png)
+
+
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    main(sys.argv[1:])
+    if sys.argv[1] == "--cycles":
+        plot_cycles(sys.argv[3:], sys.argv[2])
+    else:
+        main(sys.argv[1:])

@@ -1,6 +1,7 @@
 """The confinement paths (examples/paths, examples/triaxial/in.path) at the
 demo scale, run by the CTest test triaxial_paths into FOLDER (argument 1):
-the undrained test keeps the sample's volume within 0.1 % of V0, the
+the undrained test keeps the sample's volume (inside the membrane's inner
+side) within 0.1 % of its prepared value, the
 constant-mean-stress path keeps p within 1 % of p0 (means over 0.5 % of
 strain, and the median), both reach their strain
 with sigma_3 >= 0, and their first percent of strain (short of the chaotic
@@ -61,7 +62,9 @@ class Paths(unittest.TestCase):
         d = read_path(os.path.join(FOLDER, "out-undrained-demo"))
         s = summary(d)
         self.assertGreaterEqual(s["strain_last"], STRAIN - 5e-4)
-        self.assertLess(s["max_abs_epsv"], 1e-3)
+        # the volume inside the membrane's inner side within 0.1 % of its
+        # prepared value (the void ratio's; the node surface's V moves more)
+        self.assertLess(s["max_abs_vin_rel"], 1e-3)
         self.assertTrue(np.all(d["s3"] >= 0.0))
         # the dense sample dilates: the servo raises sigma_3 (du < 0)
         self.assertLess(s["du_last"], 0.0)

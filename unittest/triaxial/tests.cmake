@@ -58,7 +58,7 @@ endforeach()
 
 # The confinement paths (examples/paths): undrained and constant mean stress
 # at the demo scale to 2 % in a fresh folder of the build tree, checked by
-# test_paths.py: volume within 0.1 % of V0 (undrained), p within 1 % (meanp),
+# test_paths.py: the inner volume within 0.1 % of its start (undrained), p within 1 % (meanp),
 # sigma_3 >= 0, the first percent as the committed demo references (q/p
 # within 0.02); the stress-controlled platen (load stress) to its run-away:
 # sigma_1 within 1 % of its target, the run-away within 5 % of the
