@@ -56,6 +56,18 @@ foreach(_t morphology:3 analysis:6 ensemble:8 packing:1 sample:6 references:3)
     PASS_REGEX "${_ran}" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
 endforeach()
 
+# deformation  tools/triaxial_deformation.py, the local-deformation-tensor
+#              shear-band detector, on synthetic grain sets (7 tests): the
+#              cell list against brute force, a uniform affine map (E to
+#              1e-10, D2min 0), a rigid rotation (E = 0), a simple-shear
+#              slab (the top grains in the band, the plane's inclination,
+#              the agreement numbers), no band (uniform strain + noise),
+#              Spearman with ties, the command line on written dumps
+membrane_add_lmp_test(triaxial_deformation
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/triaxial/test_deformation.py
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/triaxial
+  PASS_REGEX "Ran 7 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "triaxial" TIMEOUT 300)
+
 # The confinement paths (examples/paths): undrained and constant mean stress
 # at the demo scale to 2 % in a fresh folder of the build tree, checked by
 # test_paths.py: volume within 0.1 % of V0 (undrained), p within 1 % (meanp),
