@@ -378,15 +378,19 @@ def curve_numbers(c):
     return out
 
 
+def inner_volume(V, H, d_node):
+    """the volume inside the membrane's inner side, pi H (R_eq - d_node/2)^2
+    with R_eq = sqrt(V/(pi H)), V the node surface's volume and H the
+    sample's height (in.path's Vin; exact for a cylinder of any radius)"""
+    return np.pi * H * (np.sqrt(V / (np.pi * H)) - 0.5 * d_node) ** 2
+
+
 def epsv_inner(c, H0, V0, d_node):
-    """the volumetric strain of the volume inside the membrane's inner side,
-    pi H (R_eq - d_node/2)^2 with R_eq = sqrt(V/(pi H)), H = H0 (1 - strain):
-    the grains' and pores' volume (the curve's epsv is the node surface's,
-    which includes a shell of the nodes' radius that shrinks with the
-    membrane's area as the sample shortens)"""
-    r = 0.5 * d_node
-    inner = lambda V, H: np.pi * H * (np.sqrt(V / (np.pi * H)) - r) ** 2
-    return 1.0 - inner(c["V"], H0 * (1.0 - c["strain"])) / inner(V0, H0)
+    """the volumetric strain of inner_volume(), H = H0 (1 - strain): the
+    grains' and pores' volume (the curve's epsv is the node surface's, which
+    includes a shell of the nodes' radius that shrinks with the membrane's
+    area as the sample shortens)"""
+    return 1.0 - inner_volume(c["V"], H0 * (1.0 - c["strain"]), d_node) / inner_volume(V0, H0, d_node)
 
 
 def scale_of(H0):

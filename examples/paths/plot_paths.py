@@ -14,6 +14,9 @@ plots sigma_1 against the axial strain of each folder (the cyclic paths)."""
 import json, os, sys
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from triaxial_analysis import inner_volume  # noqa: E402
+
 COLS = ["step", "strain", "s1", "s3", "p", "q", "du", "epsv", "V", "p0"]
 
 
@@ -68,16 +71,14 @@ def prep_numbers(folder):
 
 def void_ratio(folder, d):
     """the void ratio of in.run's path file (its 12th column) for a file
-    written without it: e = pi H (R_eq - d_node/2)^2 / V_s - 1, R_eq =
-    sqrt(V/(pi H)), H = H0 (1 - strain), V_s = f0mem pi (R_eq0 - d_node/2)^2
-    H0 (in.prepare's f0mem); None without the preparation's numbers"""
+    written without it: e = inner_volume(V, H) / V_s - 1, H = H0 (1 -
+    strain), V_s = f0mem inner_volume(V0, H0) (in.prepare's f0mem); None
+    without the preparation's numbers"""
     p = prep_numbers(folder)
     if p is None:
         return None
-    r = 0.5 * p["d_node"]
-    inner = lambda V, H: np.pi * H * (np.sqrt(V / (np.pi * H)) - r) ** 2
-    vs = p["f0mem"] * inner(p["V0"], p["H0"])
-    return inner(d["V"], p["H0"] * (1.0 - d["strain"])) / vs - 1.0
+    vs = p["f0mem"] * inner_volume(p["V0"], p["H0"], p["d_node"])
+    return inner_volume(d["V"], p["H0"] * (1.0 - d["strain"]), p["d_node"]) / vs - 1.0
 
 
 def windows(e, y, width, starts=False):
