@@ -21,14 +21,18 @@
 # "-var ncyc 10", "-var mu_prep 0.3" for a looser sample: give such a sample
 # its own BASE), NGRAINS, DIST, PSD (your own grains: examples/triaxial/gen.sh),
 # and those of
-# examples/triaxial/run.sh (DT, TSHARE, SEED, PY).  Plots: plot_paths.py.
+# examples/triaxial/run.sh (DT: 3e-6, 2e-6 for undrained; TSHARE, SEED, PY).
+# Plots: plot_paths.py.
 set -e
 p=${1:?usage: run.sh strain|undrained|meanp|custom|stress|cyclic|cyclic-strain [scale] [lmp]}
 scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
 case $p in
-  strain|undrained|meanp) pv="-var path $p" ;;
+  strain|meanp) pv="-var path $p" ;;
+  # the undrained servo's gain (scale.*) needs the smaller time step past
+  # 20 times sigma_c (doc/triaxial_paths.rst, The gains per scale)
+  undrained) pv="-var path $p"; export DT=${DT:-2e-6} ;;
   custom) pv="-var path custom -var s3formula ${S3FORMULA:?path custom needs S3FORMULA, an equal-style formula of sigma_3 without spaces}" ;;
   stress) pv="-var load stress" ;;
   cyclic) pv="-var load cyclic" ;;
