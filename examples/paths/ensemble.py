@@ -19,7 +19,7 @@ from plot_paths import read_path, summary  # noqa: E402
 PATHS = ("strain", "undrained", "meanp")
 KEYS = ("qp_peak", "strain_at_qp_peak", "phi_peak_deg", "phi_last2pc_deg", "psi_max_deg",
         "max_abs_epsv", "median_abs_p_rel", "max_abs_p_rel_window", "du_last", "p_last",
-        "qp_last")
+        "qp_last", "e_last", "max_abs_vin_rel")
 
 
 def folder(base, name):

@@ -155,12 +155,18 @@ def strain_cycles(d):
     for k, i in enumerate(tops):
         nxt = tops[k + 1] if k + 1 < len(tops) else len(e)
         b = i + int(np.argmin(e[i:nxt]))
-        up = np.nonzero(e[b:] >= e[i])[0]
-        if b == i or not len(up):
+        # the reloading back to the top's strain, at the latest at the next
+        # top (which may lie a rounding short of this one's strain)
+        up = np.nonzero(e[b:min(nxt, len(e) - 1) + 1] >= e[i])[0]
+        if b == i or (not len(up) and nxt == len(e)):
             break    # the last unloading did not close
-        j = b + int(up[0])
-        # sigma_1 at the top's strain on the way up (between j - 1 and j)
-        s1j = float(np.interp(e[i], e[j - 1:j + 1], s1[j - 1:j + 1]))
+        if len(up):
+            j = b + int(up[0])
+            # sigma_1 at the top's strain on the way up (between j - 1 and j)
+            s1j = float(np.interp(e[i], e[j - 1:j + 1], s1[j - 1:j + 1]))
+        else:
+            j = nxt
+            s1j = float(s1[j])
         w = float(np.sum(0.5 * (s1[i:j] + s1[i + 1:j + 1]) * np.diff(e[i:j + 1])))
         w -= (e[j] - e[i]) * 0.5 * (s1j + s1[j])    # back to exactly the top's strain
         out.append({"top_strain": float(e[i]), "top_s1": top(i),

@@ -8,7 +8,8 @@
 # platen runs away) | cyclic (the same ramp to 1.5 sigma0, then 5 cycles
 # down to sigma0 and up again; in.run -var chi, clo, ncyc) | cyclic-strain
 # (strain-controlled: up to ehi, 5 cycles down to elo and up again, then on
-# to STRAIN; in.run -var cycle strain, ehi, elo, ncyc); SCALE demo
+# to STRAIN; in.run -var cycle strain, ehi, elo, ncyc; a line of
+# path.run_c.dat every NPRINT = 40 steps); SCALE demo
 # (default) | small | paper.
 # The paths of a scale share one prepared sample (out-prep-SCALE/, made on
 # the first call); each path's outputs go to out-PATH-SCALE/: path.run_c.dat
@@ -36,7 +37,9 @@ case $p in
   custom) pv="-var path custom -var s3formula ${S3FORMULA:?path custom needs S3FORMULA, an equal-style formula of sigma_3 without spaces}" ;;
   stress) pv="-var load stress" ;;
   cyclic) pv="-var load cyclic" ;;
-  cyclic-strain) pv="-var load cyclic -var cycle strain" ;;
+  # a cycle of the default bounds is 8,700 steps at dt 3e-6: a curve line
+  # every 40 steps (not 200) resolves its turning points
+  cyclic-strain) pv="-var load cyclic -var cycle strain -var nprint ${NPRINT:-40}" ;;
   *) echo "run.sh: PATH must be strain, undrained, meanp, custom, stress, cyclic or cyclic-strain, not $p"; exit 1 ;;
 esac
 base=${BASE:-$here}

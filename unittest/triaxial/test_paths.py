@@ -18,6 +18,7 @@ PATHS = os.path.join(HERE, "..", "..", "examples", "paths")
 sys.path.insert(0, PATHS)
 from plot_paths import angles, cycles, read_path, summary  # noqa: E402
 from envelope import fit  # noqa: E402
+from compare import compare  # noqa: E402
 
 FOLDER = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(PATHS)
 STRAIN = 0.02
@@ -55,6 +56,25 @@ class Envelope(unittest.TestCase):
         self.assertAlmostEqual(f["phi_deg"], 30.0, places=9)
         self.assertAlmostEqual(f["c_Pa"], 100.0, places=6)
         self.assertLess(f["phi_err_deg"], 1e-6)
+
+
+class Compare(unittest.TestCase):
+    def test_noise_and_limits(self):
+        # sd 0.05 between seeds: two realisations differ with sd 0.05 sqrt(2);
+        # 3 of those (0.2121) pass, more fails; the servo's error by its limit
+        ens = {"paths": {"undrained": {"qp_peak": {"n": 3, "mean": 1.3, "sd": 0.05},
+                                       "max_abs_vin_rel": {"n": 3, "mean": 5e-4, "sd": 1e-4},
+                                       "du_last": {"n": 1, "mean": -1e4, "sd": None}}}}
+        ref = {"qp_peak": 1.30, "max_abs_vin_rel": 4e-4, "du_last": -1e4}
+        rows, ok = compare("undrained", {"qp_peak": 1.51, "max_abs_vin_rel": 9e-4, "du_last": 0.0}, ref,
+                           ens, k=3.0)
+        self.assertTrue(ok)
+        self.assertEqual(sorted(r[0] for r in rows), ["max_abs_vin_rel", "qp_peak"])
+        z = [r[4] for r in rows if r[0] == "qp_peak"][0]
+        self.assertAlmostEqual(z, 0.21 / (0.05 * np.sqrt(2)), places=12)
+        self.assertFalse(compare("undrained", {"qp_peak": 1.52, "max_abs_vin_rel": 9e-4}, ref, ens)[1])
+        self.assertFalse(compare("undrained", {"qp_peak": 1.30, "max_abs_vin_rel": 1.1e-3}, ref, ens)[1])
+        self.assertFalse(compare("undrained", ref, ref, {"paths": {}})[1])    # nothing to compare
 
 
 class Paths(unittest.TestCase):
@@ -113,13 +133,19 @@ class Paths(unittest.TestCase):
         self.assertGreaterEqual(d["strain"][-1], STRAIN - 5e-4)    # then on to STRAIN
         c = cycles(d)
         self.assertEqual(len(c), 6)     # the first loading and ncyc = 5 cycles
-        for k in c:     # the tops at ehi = 1 %, less at most one 200-step average
-            self.assertLess(abs(k["top_strain"] - 0.01), 3e-4)
+        for k in c:     # the tops at ehi = 1 %, less at most one 40-step average
+            self.assertLess(abs(k["top_strain"] - 0.01), 1e-4)
         for k in c[1:]:
-            self.assertLess(abs(k["bottom_strain"] - 0.005), 3e-4)    # elo
+            self.assertLess(abs(k["bottom_strain"] - 0.005), 1e-4)    # elo
             self.assertGreater(k["work_Pa"], 0.0)    # a loop that dissipates
             self.assertGreater(k["secant_modulus_Pa"], 0.0)
             self.assertGreater(k["bottom_s1"], 0.0)
+        # the loops after the first shake down to one size: the work of each
+        # within 25 % of their median (a turning point resolved late, or a
+        # loop closed in a later one, breaks this)
+        w = [k["work_Pa"] for k in c[2:]]
+        for x in w:
+            self.assertLess(abs(x / np.median(w) - 1), 0.25, w)
         log = open(os.path.join(FOLDER, "bad", "out-cyclic-strain-demo", "log.run_c")).read()
         self.assertIn("ERROR: in.run: load cyclic with cycle strain needs strain_max >= ehi > elo "
                       "and ncyc >= 1 (ehi 0.01, elo 0.02, ncyc 5, strain_max 0.02)", log)
@@ -154,6 +180,13 @@ class Paths(unittest.TestCase):
             # from the bottom (unloading, -h) to the top's strain (loading, +h)
             self.assertAlmostEqual(k["secant_modulus_Pa"], 2e5 + 2 * h / 0.005, delta=1e-6 * 2e5)
             self.assertAlmostEqual(k["bottom_strain"], 0.005, places=12)
+        # the second top a rounding (1e-9) short of the first: its cycle
+        # closes there, not in a later loop
+        e2 = e.copy()
+        e2[599] -= 1e-9
+        c2 = cycles({"strain": e2, "s1": 1e3 + 2e5 * e2 + h * sign})
+        self.assertEqual(len(c2), 4)
+        self.assertAlmostEqual(c2[1]["work_Pa"], c[1]["work_Pa"], delta=1e-6)
 
     def test_first_percent_as_reference(self):
         for name in ("undrained", "meanp"):
