@@ -37,7 +37,7 @@ case $p in
   custom) pv="-var path custom -var s3formula ${S3FORMULA:?path custom needs S3FORMULA, an equal-style formula of sigma_3 without spaces}" ;;
   stress) pv="-var load stress" ;;
   cyclic) pv="-var load cyclic" ;;
-  # a cycle of the default bounds is 8,700 steps at dt 3e-6: a curve line
+  # a cycle of the default bounds is 9,000 steps at dt 3e-6: a curve line
   # every 40 steps (not 200) resolves its turning points
   cyclic-strain) pv="-var load cyclic -var cycle strain -var nprint ${NPRINT:-40}" ;;
   *) echo "run.sh: PATH must be strain, undrained, meanp, custom, stress, cyclic or cyclic-strain, not $p"; exit 1 ;;
