@@ -28,7 +28,7 @@ ref=$here/reference-$name
 mkdir -p "$ref/logs"
 cp "$out/path.run_c.dat" "$out/prep.vars" "$ref/"
 gzip -c "$out/log.run_c" > "$ref/logs/log.run_c.gz"
-commit="$(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- . ../triaxial ../../src ':!*.md' || echo ' (with uncommitted changes)')"
+commit="$(git -C "$here" rev-parse --short HEAD)$(git -C "$here" diff --quiet HEAD -- . ../triaxial ../../src ':!*.md' ':!reference-*' || echo ' (with uncommitted changes)')"
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
 /usr/bin/python3 - "$ref" "$commit" "${env_used# } bash examples/paths/run.sh $p $scale" "$secs" "$cpu" << 'EOF'
 import json, os, sys
