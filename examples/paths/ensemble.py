@@ -1,7 +1,8 @@
 """The noise between seeds of the paths and of the Mohr-Coulomb envelope:
     /usr/bin/python3 examples/paths/ensemble.py OUT.json SEED_BASE SEED_BASE ...
 Each SEED_BASE is a BASE of examples/paths/run.sh for one seed (SEED=...),
-with any of out-PATH-small/ (PATH strain, undrained, meanp) and
+with any of out-PATH-small/ (PATH strain, undrained, meanp, stress, cyclic,
+cyclic-strain, custom) and
 out-strain-small-s250/, out-strain-small-s1000/ (SIGMA_C 250 and 1000; the
 500 Pa member is out-strain-small/).  A committed reference folder
 (reference-PATH-small, -s250, -s1000) is taken where the out- folder is
@@ -16,10 +17,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from envelope import fit, peak  # noqa: E402
 from plot_paths import read_path, summary  # noqa: E402
 
-PATHS = ("strain", "undrained", "meanp")
+PATHS = ("strain", "undrained", "meanp", "stress", "cyclic", "cyclic-strain", "custom")
 KEYS = ("qp_peak", "strain_at_qp_peak", "phi_peak_deg", "phi_last2pc_deg", "psi_max_deg",
         "max_abs_epsv", "median_abs_p_rel", "max_abs_p_rel_window", "du_last", "p_last",
-        "qp_last", "e_last", "max_abs_vin_rel")
+        "qp_last", "e_last", "max_abs_vin_rel", "strain_last", "cyc_acc_first", "cyc_acc_last",
+        "cyc_hyst_last_Pa", "cyc_work_mean_Pa", "cyc_secant_mean_Pa", "cyc_top_s1_last")
 
 
 def folder(base, name):

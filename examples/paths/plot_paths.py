@@ -177,6 +177,23 @@ def strain_cycles(d):
     return out
 
 
+def cycle_numbers(d):
+    """the cycles' numbers of summary(): for load cyclic the strain accumulated
+    in the first and the last cycle and the last one's hysteresis; for cycle
+    strain the mean work and reloading modulus of the cycles and sigma_1 at
+    the last top (none for a path without cycles)"""
+    c = cycles(d)[1:]
+    if not c:
+        return {}
+    if "hysteresis_Pa" in c[0]:
+        return {"cyc_acc_first": c[0]["accumulated_strain"],
+                "cyc_acc_last": c[-1]["accumulated_strain"],
+                "cyc_hyst_last_Pa": c[-1]["hysteresis_Pa"]}
+    return {"cyc_work_mean_Pa": float(np.mean([k["work_Pa"] for k in c])),
+            "cyc_secant_mean_Pa": float(np.mean([k["secant_modulus_Pa"] for k in c])),
+            "cyc_top_s1_last": c[-1]["top_s1"]}
+
+
 def summary(d):
     """the numbers the tests and the doc page quote"""
     qp = d["q"] / d["p"]
@@ -193,7 +210,8 @@ def summary(d):
             "qp_last": float(qp[-1]), "du_last": float(d["du"][-1]),
             "s3_last": float(d["s3"][-1]), "p_last": float(d["p"][-1]), **angles(d),
             **({"e_first": float(d["e"][0]), "e_last": float(d["e"][-1])} if "e" in d else {}),
-            **({"max_abs_vin_rel": float(np.max(np.abs(d["vin_rel"])))} if "vin_rel" in d else {})}
+            **({"max_abs_vin_rel": float(np.max(np.abs(d["vin_rel"])))} if "vin_rel" in d else {}),
+            **cycle_numbers(d)}
 
 
 def main(folders):
