@@ -28,9 +28,9 @@ def read_path(folder):
     n = min(len(r) for r in rows)
     d = np.array([[float(v) for v in r[:n]] for r in rows])
     out = {c: d[:, k] for k, c in enumerate(COLS)}
-    # the target of sigma_1 (load stress) and the void ratio, in files that
-    # have them
-    for k, c in enumerate(["s1t", "e"]):
+    # the target of sigma_1 (load stress), the void ratio and the grains'
+    # stress on the lower platen, in files that have them
+    for k, c in enumerate(["s1t", "e", "s1b"]):
         if n > len(COLS) + k:
             out[c] = d[:, len(COLS) + k]
     if "e" not in out:
@@ -145,8 +145,13 @@ def strain_cycles(d):
     modulus of the reloading (sigma_1 at the top's strain on the way back up
     less sigma_1 at the bottom, over their strain difference, Pa), and the
     work of sigma_1 per volume around the closed strain loop, the integral of
-    sigma_1 d(eps_1) (Pa: the energy dissipated per cycle and volume)"""
-    e, s1 = d["strain"], d["s1"]
+    sigma_1 d(eps_1) (Pa: the energy dissipated per cycle and volume).
+    sigma_1 is the mean of the upper and the lower platen's (s1b, in files
+    that have it): their difference is the force that accelerates the
+    sample, large at the turning points, and the mean is free of it to first
+    order"""
+    e = d["strain"]
+    s1 = 0.5 * (d["s1"] + d["s1b"]) if "s1b" in d else d["s1"]
     tops = [i for i in range(1, len(e) - 1) if e[i] >= e[i - 1] and e[i] > e[i + 1]]
     # sigma_1 at a top: the largest of the three averages about it (the one
     # at the turn also averages the first steps of the unloading)
@@ -249,7 +254,13 @@ def plot_cycles(folders, png):
     fig, ax = plt.subplots(1, len(folders), figsize=(5 * len(folders), 4), squeeze=False)
     for a, f in zip(ax[0], folders):
         d = read_path(f)
-        a.plot(100 * d["strain"], d["s1"], lw=0.8)
+        if "s1b" in d:
+            a.plot(100 * d["strain"], d["s1"], lw=0.5, color="0.7", label="upper platen")
+            a.plot(100 * d["strain"], 0.5 * (d["s1"] + d["s1b"]), lw=0.8,
+                   label="mean of both platens")
+            a.legend(fontsize=8)
+        else:
+            a.plot(100 * d["strain"], d["s1"], lw=0.8)
         a.set_title(os.path.basename(os.path.normpath(f)), fontsize=9)
         a.set_xlabel("axial strain (%)")
         a.set_ylabel("sigma_1 (Pa)")
