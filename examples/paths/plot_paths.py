@@ -33,14 +33,12 @@ def read_path(folder):
     for k, c in enumerate(["s1t", "e", "s1b"]):
         if n > len(COLS) + k:
             out[c] = d[:, len(COLS) + k]
-    if "e" not in out:
-        e = void_ratio(folder, out)
-        if e is not None:
-            out["e"] = e
+    p = prep_numbers(folder)
+    if "e" not in out and p is not None:
+        out["e"] = void_ratio(p, out)
     # the relative change of the volume inside the membrane's inner side,
     # (1 + e)/(1 + e0) - 1 with e0 = 1/f0mem - 1 the prepared one (what the
     # undrained servo holds; epsv is the node surface's)
-    p = prep_numbers(folder)
     if "e" in out and p is not None:
         out["vin_rel"] = (1.0 + out["e"]) * p["f0mem"] - 1.0
     return out
@@ -69,14 +67,11 @@ def prep_numbers(folder):
     return out if len(out) == 4 else None
 
 
-def void_ratio(folder, d):
+def void_ratio(p, d):
     """the void ratio of in.run's path file (its 12th column) for a file
-    written without it: e = inner_volume(V, H) / V_s - 1, H = H0 (1 -
-    strain), V_s = f0mem inner_volume(V0, H0) (in.prepare's f0mem); None
-    without the preparation's numbers"""
-    p = prep_numbers(folder)
-    if p is None:
-        return None
+    written without it, from the preparation's numbers p (prep_numbers()):
+    e = inner_volume(V, H) / V_s - 1, H = H0 (1 - strain), V_s = f0mem
+    inner_volume(V0, H0) (in.prepare's f0mem)"""
     vs = p["f0mem"] * inner_volume(p["V0"], p["H0"], p["d_node"])
     return inner_volume(d["V"], p["H0"] * (1.0 - d["strain"]), p["d_node"]) / vs - 1.0
 
@@ -110,6 +105,11 @@ def angles(d):
             "psi_max_deg": float(max(psi)) if psi else None}
 
 
+def work(e, s1, a, b):
+    """the integral of sigma_1 d(eps_1) from point a to point b (trapezoids)"""
+    return float(np.sum(0.5 * (s1[a:b] + s1[a + 1:b + 1]) * np.diff(e[a:b + 1])))
+
+
 def cycles(d):
     """the cycles of load cyclic, split at the maxima of the target s1t (the
     tops of the load): per cycle the axial strain and sigma_1 at its top, the
@@ -127,8 +127,7 @@ def cycles(d):
         c = {"top_strain": float(e[i]), "top_s1": float(s1[i])}
         if k:
             j = tops[k - 1]
-            de = e[j:i + 1]
-            w = float(np.sum(0.5 * (s1[j:i] + s1[j + 1:i + 1]) * np.diff(de)))
+            w = work(e, s1, j, i)
             c["accumulated_strain"] = float(e[i] - e[j])
             c["work_Pa"] = w
             c["hysteresis_Pa"] = w - float(np.mean(s1[j:i + 1])) * c["accumulated_strain"]
@@ -172,7 +171,7 @@ def strain_cycles(d):
         else:
             j = nxt
             s1j = float(s1[j])
-        w = float(np.sum(0.5 * (s1[i:j] + s1[i + 1:j + 1]) * np.diff(e[i:j + 1])))
+        w = work(e, s1, i, j)
         w -= (e[j] - e[i]) * 0.5 * (s1j + s1[j])    # back to exactly the top's strain
         out.append({"top_strain": float(e[i]), "top_s1": top(i),
                     "bottom_strain": float(e[b]), "bottom_s1": float(s1[b]),

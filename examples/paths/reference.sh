@@ -18,12 +18,11 @@ env_used=""
 for v in STRAIN SIGMA_C SEED RUNVARS PREPVARS DT NP S3FORMULA TSHARE; do
   [ -n "${!v:-}" ] && env_used="$env_used $v=\"${!v}\""
 done
-rm -rf "$base/out-$p-$scale${SIGMA_C:+-s$SIGMA_C}"    # a fresh run, not the continuation of one
+out=$base/out-$p-$scale${SIGMA_C:+-s$SIGMA_C}    # run.sh's folder
+rm -rf "$out"    # a fresh run, not the continuation of one
 start=$(date +%s)
 BASE=$base bash "$here/run.sh" "$p" "$scale" ${4:-} > "$base.log" 2>&1 || { tail -20 "$base.log"; exit 1; }
 secs=$(( $(date +%s) - start ))
-tag=$scale${SIGMA_C:+-s$SIGMA_C}
-out=$base/out-$p-$tag
 ref=$here/reference-$name
 mkdir -p "$ref/logs"
 cp "$out/path.run_c.dat" "$out/prep.vars" "$ref/"
