@@ -6,10 +6,10 @@ that ENSEMBLE.json (ensemble.py; default ensemble-small/ensemble.json) gives a
 sample sd between seeds for this path, the difference out - reference is
 compared with the sd of the difference of two realisations, sqrt(2) sd: within
 K = 3 of it passes.  The servo's own errors are held to the issue's limits
-instead: the inner volume within 0.1 % for undrained, the median of p within
-1 % for meanp (at the small scale the first 0.5 % of strain, where sigma_1
-rises steeply, lags by 2.9 %: doc/triaxial_paths.rst).  Prints one line per number; exit status 1 if any
-fails, 2 if nothing could be compared."""
+instead: the inner volume within 0.1 % for undrained, for meanp p within 1 %
+in its median and in every mean over 0.5 % of strain (doc/triaxial_paths.rst,
+the servo).  Prints one line per number; exit status 1 if any fails, 2 if
+nothing could be compared."""
 import json, math, os, sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -17,7 +17,7 @@ from plot_paths import read_path, summary  # noqa: E402
 
 K = 3.0
 LIMITS = {"undrained": {"max_abs_vin_rel": 1e-3},
-          "meanp": {"median_abs_p_rel": 0.01}}
+          "meanp": {"median_abs_p_rel": 0.01, "max_abs_p_rel_window": 0.01}}
 SERVO = {"max_abs_epsv", "max_abs_vin_rel", "median_abs_p_rel", "max_abs_p_rel_window"}
 
 
@@ -46,7 +46,12 @@ def compare(p, out, ref, ens, k=K):
         z = (out[key] - ref[key]) / (math.sqrt(2) * st["sd"])
         rows.append((key, out[key], ref[key], st["sd"], z, abs(z) <= k))
     # no verdict without a number compared with the noise
-    return rows, any(r[3] for r in rows) and all(r[5] for r in rows)
+    return rows, with_noise(rows) and all(r[5] for r in rows)
+
+
+def with_noise(rows):
+    """whether any row compares a number with the noise between seeds"""
+    return any(r[3] for r in rows)
 
 
 def main(argv):
@@ -63,7 +68,7 @@ def main(argv):
             key, o if o is not None else float("nan"), r if r is not None else float("nan"),
             "%.3g" % sd if sd else "limit", "%.2f" % z if z is not None else "", "ok" if good
             else "FAILED"))
-    if not any(r[3] for r in rows):
+    if not with_noise(rows):
         print("compare.py: no number of path %s has a noise in %s" % (path_name(argv[1]), epath))
         return 2
     print("compare.py: %s reproduces %s within %g sd of two seeds: %s" % (

@@ -15,7 +15,7 @@ scale=${3:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 base=${REFBASE:-/tmp/membrane-ref-$name}
 env_used=""
-for v in STRAIN SIGMA_C SEED RUNVARS PREPVARS DT NP S3FORMULA TSHARE; do
+for v in STRAIN SIGMA_C SEED RUNVARS PREPVARS DT NP S3FORMULA TSHARE RAMP; do
   [ -n "${!v:-}" ] && env_used="$env_used $v=\"${!v}\""
 done
 out=$base/out-$p-$scale${SIGMA_C:+-s$SIGMA_C}    # run.sh's folder

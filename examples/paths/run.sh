@@ -22,7 +22,8 @@
 # "-var ncyc 10", "-var mu_prep 0.3" for a looser sample: give such a sample
 # its own BASE), NGRAINS, DIST, PSD (your own grains: examples/triaxial/gen.sh),
 # and those of
-# examples/triaxial/run.sh (DT: 3e-6, 2e-6 for undrained; TSHARE, SEED, PY).
+# examples/triaxial/run.sh (DT: 3e-6, 2e-6 for undrained; TSHARE, SEED, PY);
+# RAMP (meanp: the strain over which the platen's velocity ramps up, 0.015).
 # Plots: plot_paths.py.
 set -e
 p=${1:?usage: run.sh strain|undrained|meanp|custom|stress|cyclic|cyclic-strain [scale] [lmp]}
@@ -30,7 +31,11 @@ scale=${2:-demo}
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
 case $p in
-  strain|meanp) pv="-var path $p" ;;
+  strain) pv="-var path $p" ;;
+  # the servo lags the stiff first rise of sigma_1 (its first 0.5 % of strain
+  # 2.9 % above p0 at the small scale with the affine start): the platen's
+  # velocity ramps up over RAMP of strain (doc/triaxial_paths.rst)
+  meanp) pv="-var path $p -var start ramp -var ramp ${RAMP:-0.015}" ;;
   # the undrained servo's gain (scale.*) needs the smaller time step past
   # 20 times sigma_c (doc/triaxial_paths.rst, The gains per scale)
   undrained) pv="-var path $p"; export DT=${DT:-2e-6} ;;

@@ -75,6 +75,12 @@ class Compare(unittest.TestCase):
         self.assertFalse(compare("undrained", {"qp_peak": 1.52, "max_abs_vin_rel": 9e-4}, ref, ens)[1])
         self.assertFalse(compare("undrained", {"qp_peak": 1.30, "max_abs_vin_rel": 1.1e-3}, ref, ens)[1])
         self.assertFalse(compare("undrained", ref, ref, {"paths": {}})[1])    # nothing to compare
+        # meanp: p within 1 % in its median and in every 0.5 % window
+        ens = {"paths": {"meanp": {"qp_peak": {"n": 3, "mean": 1.57, "sd": 0.006}}}}
+        ref = {"qp_peak": 1.57, "median_abs_p_rel": 0.004, "max_abs_p_rel_window": 0.008}
+        self.assertTrue(compare("meanp", ref, ref, ens)[1])
+        self.assertFalse(compare("meanp", {**ref, "max_abs_p_rel_window": 0.012}, ref, ens)[1])
+        self.assertFalse(compare("meanp", {**ref, "median_abs_p_rel": 0.011}, ref, ens)[1])
 
 
 class Paths(unittest.TestCase):
