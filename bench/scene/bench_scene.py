@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""The triaxial scene's cost against its grains alone (issue 20), at the
+paper's scale from the committed prepared sample:
+
+    /usr/bin/python3 bench/scene/bench_scene.py [--np 2] [--reps 3] [--run a]
+        [--dt 3e-6] [--tshare 3] [--segments 2] [--perf] [--lmp LMP]
+
+S = examples/triaxial/in.run itself (run a: the platen at u0 s with free
+tilt; its curve, path file, guard, membrane, seals, fix balance), one
+segment of 0.1 % of strain as warm-up and --segments more timed (in.run
+-var dstrain 0.001); S_noguard = the same with -var guard no; G =
+bench/scene/in.scene_grains, the same grains, law, time step, skin and
+balance with the membrane's nodes deleted and a hard cylinder instead, the
+same number of warm-up and timed steps.  Separate processes, interleaved,
+--reps repetitions.  Reported per variant: the loop time per step (median
+[min, max]), LAMMPS's breakdown; scene_vs_grains_cylinder = S / G per step,
+node_vs_grain_cost = ((S - G) / nodes) / (G / grains), both per repetition
+(S and G of the same round), and the guard's share (S - S_noguard) / S.
+--perf: one more S run on 1 rank under `perf record` (when perf is there),
+its symbols' shares of the samples ("where a node's time goes").  Writes
+bench/results/scene.json (commit, CPU model, commands); the keys of issue
+20 that this script does not measure are null with the reason."""
+import gzip, os, shutil, subprocess, sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from benchlib import (BUILD, LMP, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
+                      repeat, shown, stamp, stats, write_json)
+
+TRI = os.path.join(ROOT, "examples", "triaxial")
+PREP = os.path.join(TRI, "reference-paper")
+SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Modify", "Other")
+
+
+def prepared(folder):
+    """a scratch folder with the paper-scale prep.restart (unzipped from
+    examples/triaxial/reference-paper/state) and prep.vars"""
+    os.makedirs(folder, exist_ok=True)
+    restart = os.path.join(folder, "prep.restart")
+    if not os.path.exists(restart):
+        with gzip.open(os.path.join(PREP, "state", "prep.restart.gz")) as src, open(restart + ".tmp", "wb") as dst:
+            shutil.copyfileobj(src, dst)
+        os.replace(restart + ".tmp", restart)
+    shutil.copy(os.path.join(PREP, "prep.vars"), folder)
+    return folder
+
+
+def steps_per_segment(prep, dt, run):
+    """in.run's steps per 0.001 of strain: 0.001 H0 / (u dt), u = u0 s (a, b)
+    or 2 u0 s (c, d), u0 = 1e-2 m/s, s = 1 at the paper's scale"""
+    h0 = float(read_vars(os.path.join(prep, "prep.vars"))["H0"])
+    u = 1e-2 * (2 if run in "cd" else 1)
+    return int(round(0.001 * h0 / (u * dt)))
+
+
+def timed(runs, nskip):
+    """the loop time, steps and breakdown summed over runs[nskip:]"""
+    rs = runs[nskip:]
+    return {"loop": sum(r["loop"] for r in rs), "steps": sum(r["steps"] for r in rs),
+            "atoms": rs[-1]["atoms"], "sections": {k: sum(r["sections"].get(k, 0.0) for r in rs) for k in SECTIONS}}
+
+
+def perf_profile(a, prep, lmp, nseg):
+    """shares of the perf samples per symbol of one S run on 1 rank"""
+    if not shutil.which("perf"):
+        return {"skipped": "perf not found"}
+    out = os.path.join(BUILD, "scene", "perf")
+    os.makedirs(out, exist_ok=True)
+    for f in ("prep.restart", "prep.vars"):
+        shutil.copy(os.path.join(prep, f), out)
+    data = os.path.join(out, "perf.data")
+    cmd = ["perf", "record", "-F", "499", "-o", data] + lmp_command(
+        "in.run", os.path.join(out, "log.run_%s" % a.run), run_vars(a, out, nseg), np=1, lmp=lmp)
+    subprocess.run(cmd, cwd=TRI, env=lmp_env(1), check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rep = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
+                         capture_output=True, text=True).stdout
+    shares = {}
+    for line in rep.splitlines():
+        w = line.split()
+        if len(w) >= 3 and w[0].endswith("%") and w[1].startswith("["):
+            pct = float(w[0][:-1])
+            if pct >= 0.2:
+                name = " ".join(x for x in w[2:] if x != "-")
+                shares[name] = pct
+    return {"command": " ".join(cmd), "percent_of_samples": shares}
+
+
+def run_vars(a, out, nseg, guard="yes"):
+    """in.run's variables of variant S"""
+    return {"scale": "paper", "out": out, "run": a.run, "dt": a.dt, "tshare": a.tshare,
+            "strain_max": "%.3f" % (0.001 * (1 + a.segments)), "dstrain": 0.001, "guard": guard}
+
+
+def main():
+    ap = arguments(__doc__, lmp=True)
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--run", default="a", choices=["a", "c"])
+    ap.add_argument("--dt", type=float, default=3e-6)
+    ap.add_argument("--tshare", type=int, default=3)
+    ap.add_argument("--segments", type=int, default=2)
+    ap.add_argument("--perf", action="store_true")
+    a = ap.parse_args()
+    head = stamp()    # the machine's load before the runs
+    base = os.path.join(BUILD, "scene")
+    prep = prepared(os.path.join(base, "prep"))
+    nseg = steps_per_segment(prep, a.dt, a.run)
+    pv = read_vars(os.path.join(prep, "prep.vars"))
+
+    def one(v, rep):
+        out = os.path.join(base, "%s.%d" % (v, rep))
+        shutil.rmtree(out, ignore_errors=True)
+        os.makedirs(out)
+        log = os.path.join(out, "log")
+        if v == "G":
+            infile, nskip = os.path.join(ROOT, "bench", "scene", "in.scene_grains"), 1
+            var = {"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare,
+                   "nwarm": nseg, "nsteps": nseg * a.segments}
+        else:
+            for f in ("prep.restart", "prep.vars"):
+                os.symlink(os.path.join(prep, f), os.path.join(out, f))
+            infile, nskip = "in.run", 1
+            var = run_vars(a, out, nseg, "no" if v == "S_noguard" else "yes")
+        cmd = lmp_command(infile, log, var, np=a.np, lmp=a.lmp)
+        r = subprocess.run(cmd, cwd=TRI, env=lmp_env(1), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if r.returncode != 0:
+            sys.exit("bench_scene: %s failed (%d), see %s" % (v, r.returncode, log))
+        return shown("examples/triaxial", " ".join(cmd), ROOT + "/"), timed(parse_runs(log), nskip)
+
+    variants = ["S", "G", "S_noguard"]
+    runs, cmds = repeat(variants, a.reps, one)
+    per_step = {v: [r["loop"] / r["steps"] for r in runs[v]] for v in variants}
+    grains = runs["G"][0]["atoms"]
+    nodes = runs["S"][0]["atoms"] - grains
+    ratio = [s / g for s, g in zip(per_step["S"], per_step["G"])]
+    node = [((s - g) / nodes) / (g / grains) for s, g in zip(per_step["S"], per_step["G"])]
+    guard = [1 - n / s for s, n in zip(per_step["S"], per_step["S_noguard"])]
+    res = dict(
+        head, settings={"scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare, "ranks": a.np,
+                  "threads_per_rank": 1, "steps_timed": runs["S"][0]["steps"], "warmup_steps": nseg,
+                  "repetitions": a.reps, "sample": "examples/triaxial/reference-paper/state/prep.restart.gz",
+                  "grains": grains, "nodes": nodes, "H0": pv.get("H0")},
+        commands=cmds,
+        variants={"S": "examples/triaxial/in.run (run %s), everything it does" % a.run,
+                  "S_noguard": "in.run -var guard no",
+                  "G": "bench/scene/in.scene_grains: the grains alone in a hard cylinder, same law, dt, skin, balance"},
+        per_step_s={v: stats(per_step[v]) for v in variants},
+        breakdown_per_step_s={v: {k: stats([r["sections"][k] / r["steps"] for r in runs[v]]) for k in SECTIONS}
+                              for v in variants},
+        scene_vs_grains_cylinder=stats(ratio), node_vs_grain_cost=stats(node), guard_share_of_scene=stats(guard),
+        largest_dt_passing=None, run_a_speedup_vs_tshare3_dt3e6=None,
+        not_measured={"largest_dt_passing": "the time-vs-error benchmark (bench/accuracy) of a new dashpot: not run",
+                      "run_a_speedup_vs_tshare3_dt3e6": "no new recommended settings yet"},
+        targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
+    if a.perf:
+        res["perf_1rank_S"] = perf_profile(a, prep, a.lmp, nseg)
+    path = write_json("scene.json", res)
+    for v in variants:
+        print("%-10s %.3f ms per step [%.3f, %.3f]" % (v, 1e3 * res["per_step_s"][v]["median"],
+                                                     1e3 * res["per_step_s"][v]["min"], 1e3 * res["per_step_s"][v]["max"]))
+    print("scene / grains in a cylinder: %.3f [%.3f, %.3f]; a node / a grain: %.3f [%.3f, %.3f]; guard %.1f %%" % (
+        res["scene_vs_grains_cylinder"]["median"], res["scene_vs_grains_cylinder"]["min"],
+        res["scene_vs_grains_cylinder"]["max"], res["node_vs_grain_cost"]["median"], res["node_vs_grain_cost"]["min"],
+        res["node_vs_grain_cost"]["max"], 100 * res["guard_share_of_scene"]["median"]))
+    print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()
