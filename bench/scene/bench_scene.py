@@ -24,7 +24,7 @@ import gzip, os, shutil, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import (BUILD, LMP, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
+from benchlib import (BUILD, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
                       repeat, shown, stamp, stats, write_json)
 
 TRI = os.path.join(ROOT, "examples", "triaxial")
