@@ -65,7 +65,8 @@ def perf_profile(a, prep, lmp, nseg):
     if not shutil.which("perf"):
         return {"skipped": "perf not found"}
     out = os.path.join(BUILD, "scene", "perf")
-    os.makedirs(out, exist_ok=True)
+    shutil.rmtree(out, ignore_errors=True)    # in.run would continue from a restart left there
+    os.makedirs(out)
     for f in ("prep.restart", "prep.vars"):
         shutil.copy(os.path.join(prep, f), out)
     data = os.path.join(out, "perf.data")

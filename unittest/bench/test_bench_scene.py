@@ -17,7 +17,9 @@ recorder):
     its projection takes the 2-core time per step as measured, and the
     prepared sample's height and preparation steps;
   * the membrane's paper-scale case runs in.membrane_relaxed's A and B
-    interleaved from the prepared sample and reports B on top of A.
+    interleaved from the prepared sample and reports B on top of A;
+  * bench/scene: in.run's steps per 0.1 % of strain (run a and c) from the
+    sample's H0, and the timed part of a run without its warm-up segment.
 """
 import os
 import sys
@@ -31,10 +33,12 @@ sys.path.insert(0, BENCH)
 sys.path.insert(0, os.path.join(BENCH, "accuracy"))
 sys.path.insert(0, os.path.join(BENCH, "scaling"))
 sys.path.insert(0, os.path.join(BENCH, "membrane"))
+sys.path.insert(0, os.path.join(BENCH, "scene"))
 import triaxial_scene as ts  # noqa: E402
 import bench_accuracy  # noqa: E402
 import bench_membrane  # noqa: E402
 import bench_scaling  # noqa: E402
+import bench_scene  # noqa: E402
 import run_all  # noqa: E402
 
 
@@ -243,6 +247,23 @@ class MembranePaper(Recorded):
         self.assertEqual(r["A"]["loop_s"]["values"], [10.0, 12.0, 11.0])
         self.assertAlmostEqual(r["B_minus_A_s"]["Bond"], 0.25)
         self.assertAlmostEqual(r["B_minus_A_s"]["Pair"], 0.0)
+
+
+
+class Scene(unittest.TestCase):
+    def test_segments_and_timed_part(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "prep.vars"), "w") as f:
+                f.write("variable H0 equal 0.0478560932596714\n")
+            # in.run prints 15952 steps per 0.01 of strain for run a at 3 us
+            self.assertEqual(bench_scene.steps_per_segment(d, 3e-6, "a"), 1595)
+            self.assertEqual(bench_scene.steps_per_segment(d, 3e-6, "c"), 798)
+        runs = [{"loop": 9.0, "steps": 100, "atoms": 5, "sections": {"Pair": 8.0}},
+                {"loop": 2.0, "steps": 200, "atoms": 7, "sections": {"Pair": 1.5, "Bond": 0.25}},
+                {"loop": 3.0, "steps": 300, "atoms": 7, "sections": {"Pair": 2.5}}]
+        t = bench_scene.timed(runs, 1)
+        self.assertEqual((t["loop"], t["steps"], t["atoms"]), (5.0, 500, 7))
+        self.assertEqual((t["sections"]["Pair"], t["sections"]["Bond"], t["sections"]["Modify"]), (4.0, 0.25, 0.0))
 
 
 if __name__ == "__main__":
