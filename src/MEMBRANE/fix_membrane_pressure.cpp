@@ -315,6 +315,36 @@ double FixMembranePressure::capped_flux(const double *a, const double *b, const 
                                         const double point[2][3], const double normal[2][3],
                                         bool close)
 {
+  auto dist = [&](int side, const double *p) {
+    return normal[side][0] * (p[0] - point[side][0]) + normal[side][1] * (p[1] - point[side][1]) +
+        normal[side][2] * (p[2] - point[side][2]);
+  };
+  // the flux through the polygon v[0..n-1] (a fan from v[0]) and, with close,
+  // through the caps' triangles of its edges
+  auto polygon_flux = [&](const double *const *v, int n) {
+    double flux = 0.0;
+    for (int i = 1; i < n - 1; i++) flux += tri_flux(v[0], v[i], v[i + 1]);
+    if (!close) return flux;
+    for (int i = 0; i < n; i++) {
+      const double *p = v[i];
+      const double *q = v[(i + 1) % n];
+      // p + q, not (p + q) in another order: the reversed edge gets the same midpoint
+      const double mid[3] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
+      const int side = (dist(0, mid) <= dist(1, mid)) ? 0 : 1;
+      flux += tri_flux(point[side], q, p);
+    }
+    return flux;
+  };
+
+  // a facet on the sample's side of both planes (all but the few at the
+  // platens) is its own clipped polygon: the clipping below would return it
+  // unchanged, so it is skipped, with the same result to the last bit
+  const double *tri[3] = {a, b, c};
+  bool inside = true;
+  for (int side = 0; side < 2 && inside; side++)
+    for (int i = 0; i < 3 && inside; i++) inside = dist(side, tri[i]) >= 0.0;
+  if (inside) return polygon_flux(tri, 3);
+
   double poly[2][8][3];
   int n = 3;
   for (int k = 0; k < 3; k++) {
@@ -322,10 +352,6 @@ double FixMembranePressure::capped_flux(const double *a, const double *b, const 
     poly[0][1][k] = b[k];
     poly[0][2][k] = c[k];
   }
-  auto dist = [&](int side, const double *p) {
-    return normal[side][0] * (p[0] - point[side][0]) + normal[side][1] * (p[1] - point[side][1]) +
-        normal[side][2] * (p[2] - point[side][2]);
-  };
   int cur = 0;
   for (int side = 0; side < 2; side++) {
     int m = 0;
@@ -347,20 +373,9 @@ double FixMembranePressure::capped_flux(const double *a, const double *b, const 
     cur = 1 - cur;
     if (n < 3) return 0.0;
   }
-
-  double flux = 0.0;
-  const double *p0 = poly[cur][0];
-  for (int i = 1; i < n - 1; i++) flux += tri_flux(p0, poly[cur][i], poly[cur][i + 1]);
-  if (!close) return flux;
-  for (int i = 0; i < n; i++) {
-    const double *p = poly[cur][i];
-    const double *q = poly[cur][(i + 1) % n];
-    // p + q, not (p + q) in another order: the reversed edge gets the same midpoint
-    const double mid[3] = {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
-    const int side = (dist(0, mid) <= dist(1, mid)) ? 0 : 1;
-    flux += tri_flux(point[side], q, p);
-  }
-  return flux;
+  const double *v[8];
+  for (int i = 0; i < n; i++) v[i] = poly[cur][i];
+  return polygon_flux(v, n);
 }
 
 /* ---------------------------------------------------------------------- */
