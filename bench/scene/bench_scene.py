@@ -8,14 +8,17 @@ paper's scale from the committed prepared sample:
 S = examples/triaxial/in.run itself (run a: the platen at u0 s with free
 tilt; its curve, path file, guard, membrane, seals, fix balance), one
 segment of 0.1 % of strain as warm-up and --segments more timed (in.run
--var dstrain 0.001); S_noguard = the same with -var guard no; G =
+-var dstrain 0.001); S_noguard = the same with -var guard no; S_omp = S on
+one rank with --np OpenMP threads (-sf omp: the pair style's /omp variant
+and LAMMPS's nve/sphere/omp, nve/omp; the rest serial); G =
 bench/scene/in.scene_grains, the same grains, law, time step, skin and
 balance with the membrane's nodes deleted and a hard cylinder instead, the
 same number of warm-up and timed steps.  Separate processes, interleaved,
 --reps repetitions.  Reported per variant: the loop time per step (median
 [min, max]), LAMMPS's breakdown; scene_vs_grains_cylinder = S / G per step,
 node_vs_grain_cost = ((S - G) / nodes) / (G / grains), both per repetition
-(S and G of the same round), and the guard's share (S - S_noguard) / S.
+(S and G of the same round), the guard's share (S - S_noguard) / S and
+threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster).
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
 its symbols' shares of the samples ("where a node's time goes").  Writes
 bench/results/scene.json (commit, CPU model, commands); the keys of issue
@@ -122,13 +125,17 @@ def main():
                 os.symlink(os.path.join(prep, f), os.path.join(out, f))
             infile, nskip = "in.run", 1
             var = run_vars(a, out, nseg, "no" if v == "S_noguard" else "yes")
-        cmd = lmp_command(infile, log, var, np=a.np, lmp=a.lmp)
-        r = subprocess.run(cmd, cwd=TRI, env=lmp_env(1), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        omp = v == "S_omp"
+        cmd = lmp_command(infile, log, var, np=1 if omp else a.np, lmp=a.lmp,
+                          extra=["-sf", "omp", "-pk", "omp", str(a.np)] if omp else None)
+        r = subprocess.run(cmd, cwd=TRI, env=lmp_env(a.np if omp else 1), stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
         if r.returncode != 0:
             sys.exit("bench_scene: %s failed (%d), see %s" % (v, r.returncode, log))
-        return shown("examples/triaxial", " ".join(cmd), ROOT + "/"), timed(parse_runs(log), nskip)
+        return shown("examples/triaxial", " ".join(cmd), ROOT + "/", omp=a.np if omp else None), \
+            timed(parse_runs(log), nskip)
 
-    variants = ["S", "G", "S_noguard"]
+    variants = ["S", "G", "S_noguard", "S_omp"]
     runs, cmds = repeat(variants, a.reps, one)
     per_step = {v: [r["loop"] / r["steps"] for r in runs[v]] for v in variants}
     grains = runs["G"][0]["atoms"]
@@ -136,6 +143,7 @@ def main():
     ratio = [s / g for s, g in zip(per_step["S"], per_step["G"])]
     node = [((s - g) / nodes) / (g / grains) for s, g in zip(per_step["S"], per_step["G"])]
     guard = [1 - n / s for s, n in zip(per_step["S"], per_step["S_noguard"])]
+    threads = [t / s for s, t in zip(per_step["S"], per_step["S_omp"])]
     res = dict(
         head, settings={"scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare, "ranks": a.np,
                   "threads_per_rank": 1, "steps_timed": runs["S"][0]["steps"], "warmup_steps": nseg,
@@ -144,11 +152,13 @@ def main():
         commands=cmds,
         variants={"S": "examples/triaxial/in.run (run %s), everything it does" % a.run,
                   "S_noguard": "in.run -var guard no",
+                  "S_omp": "in.run on 1 rank x %d OpenMP threads (-sf omp)" % a.np,
                   "G": "bench/scene/in.scene_grains: the grains alone in a hard cylinder, same law, dt, skin, balance"},
         per_step_s={v: stats(per_step[v]) for v in variants},
         breakdown_per_step_s={v: {k: stats([r["sections"][k] / r["steps"] for r in runs[v]]) for k in SECTIONS}
                               for v in variants},
         scene_vs_grains_cylinder=stats(ratio), node_vs_grain_cost=stats(node), guard_share_of_scene=stats(guard),
+        threads_vs_ranks=stats(threads),
         largest_dt_passing=None, run_a_speedup_vs_tshare3_dt3e6=None,
         not_measured={"largest_dt_passing": "the time-vs-error benchmark (bench/accuracy) of a new dashpot: not run",
                       "run_a_speedup_vs_tshare3_dt3e6": "no new recommended settings yet"},
@@ -163,6 +173,8 @@ def main():
         res["scene_vs_grains_cylinder"]["median"], res["scene_vs_grains_cylinder"]["min"],
         res["scene_vs_grains_cylinder"]["max"], res["node_vs_grain_cost"]["median"], res["node_vs_grain_cost"]["min"],
         res["node_vs_grain_cost"]["max"], 100 * res["guard_share_of_scene"]["median"]))
+    print("1 rank x %d threads / %d ranks: %.3f [%.3f, %.3f]" % (
+        a.np, a.np, res["threads_vs_ranks"]["median"], res["threads_vs_ranks"]["min"], res["threads_vs_ranks"]["max"]))
     print("wrote", path)
 
 
