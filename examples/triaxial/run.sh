@@ -15,10 +15,11 @@
 # data of a fix went unused (a contact history not read back).
 # Outputs in examples/triaxial/out-<scale>/; the plots and analysis.json at the end.
 # Started again it goes on: the preparation from out-<scale>/prep.stage, each run
-# from its restart (delete out-<scale>/ to start over).  LAMMPS runs copies of the
-# inputs made at the start (out-<scale>/frozen/run-<date>/, freeze.sh): editing
-# in.run while it runs changes the next launch, not this one.  For runs of hours
-# in the background (niced, numbered logs) use background.sh.
+# from its restart (delete out-<scale>/ to start over), with the options that
+# made it (DT, TSHARE, RUNVARS, kept in options.run_<r>; others are an ERROR).
+# LAMMPS runs copies of the inputs made at the start (out-<scale>/frozen/run-<date>/,
+# freeze.sh): editing in.run while it runs changes the next launch, not this one.
+# For runs of hours in the background (niced, numbered logs) use background.sh.
 set -e
 scale=${1:-demo}
 lmp=${2:-$(cd "$(dirname "$0")/../.." && pwd)/build/lmp}
@@ -52,6 +53,18 @@ fi
 grep '^PREP' "$out/log.prepare" || true
 t1=$(date +%s)
 for r in $runs; do
+  # a run goes on from its restart only with the options that made it (the
+  # final strain may grow): others would continue it silently as another test
+  opts="dt ${DT:-3e-6} tshare ${TSHARE:-3} ${RUNVARS}"
+  if [ -f "$out/restart.run_$r" ]; then
+    if [ -f "$out/options.run_$r" ] && [ "$(cat "$out/options.run_$r")" != "$opts" ]; then
+      echo "ERROR: run.sh: $out/restart.run_$r was made with the options '$(cat "$out/options.run_$r")', not '$opts': remove it (or the folder) for a fresh run"
+      exit 1
+    fi
+    echo "run.sh: run $r continues from $out/restart.run_$r"
+  else
+    echo "$opts" > "$out/options.run_$r"
+  fi
   (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" -var run $r \
       -var strain_max $strain -var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} ${RUNVARS} \
       -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
