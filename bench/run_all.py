@@ -54,6 +54,11 @@ def main():
     ap.add_argument("--tshare", type=float, default=1,
                     help="accuracy, stability: the stable dashpot's runs with tshare N (pair_style "
                     "gran/fazekas/history; stability: the hard scenes only); results in *_tshare<N>.json")
+    ap.add_argument("--mnode", type=float, default=1,
+                    help="accuracy: the sweep's membrane nodes this many times heavier (in.compress -var "
+                    "mnode_scale; the reference and ensemble keep the true mass); results in *_mnode<F>.json")
+    ap.add_argument("--dts", default=None,
+                    help="accuracy: only these time steps in the sweep (comma list); results in *_dts.json")
     ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
                     help="scaling, membrane: a prepared paper-scale sample (prep.restart, prep.vars) for "
                     "the real scene (in.run) and the relaxed membrane; used when it is there")
@@ -63,13 +68,18 @@ def main():
     cfg = dict(QUICK, **QUICK6) if a.quick else dict(FULL, **FULL6)
     cfg.update(jobs=a.jobs, acc_tshare=a.tshare, stab_tshare=a.tshare, paper_prep=a.paper_prep,
                mem_paper_prep=None if a.quick else a.paper_prep,   # the relaxed membrane: the full set only
-               tsfx="_tshare%g" % a.tshare if a.tshare != 1 else "")   # of the accuracy and stability files
+               acc_mnode=a.mnode,
+               tsfx=("_tshare%g" % a.tshare if a.tshare != 1 else "")    # of the accuracy and stability files
+               + ("_mnode%g" % a.mnode if a.mnode != 1 else "") + ("_dts" if a.dts else ""))
+    if a.dts:
+        cfg["acc_dts"] = [float(x) for x in a.dts.split(",")]
     lmp = os.path.realpath(LMP)
     meta = stamp(lammps="4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), lmp),
                  lammps_built=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(lmp)))
                  if os.path.exists(LMP) else None,
                  run_all_command="/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
-                 ("" if a.only == ALL else " --only " + a.only) + (" --tshare %g" % a.tshare if a.tshare != 1 else ""),
+                 ("" if a.only == ALL else " --only " + a.only) + (" --tshare %g" % a.tshare if a.tshare != 1 else "") +
+                 (" --mnode %g" % a.mnode if a.mnode != 1 else "") + (" --dts " + a.dts if a.dts else ""),
                  date=time.strftime("%Y-%m-%d %H:%M:%S"),
                  note="machine shared with other jobs; ratios measured within one run (interleaved)")
     todo = a.only.split(",")

@@ -60,10 +60,16 @@ def plan(cfg):
     first failure)"""
     dref, seeds = cfg["acc_dt_ref"], cfg["acc_ens_seeds"]
     pert, ptight = cfg.get("acc_pert", 1e-6), cfg.get("acc_pert_tight")
+    # acc_mnode F != 1: the sweep's membrane nodes F times heavier (in.compress
+    # -var mnode_scale), the reference and the ensemble with their true mass
+    mn = cfg.get("acc_mnode", 1)
     specs = [("ref", "ref.dt%g" % dref, dict(dt=dref))]
     for k, dt in enumerate(cfg["acc_dts"]):
         for m in (("stable", "literal") if k % 2 == 0 else ("literal", "stable")):
-            specs.append(("sweep", "%s.dt%g" % (m, dt), dict(dt=dt, tdamp=m)))
+            if mn == 1:
+                specs.append(("sweep", "%s.dt%g" % (m, dt), dict(dt=dt, tdamp=m)))
+            else:
+                specs.append(("sweep", "mnode%g.%s.dt%g" % (mn, m, dt), dict(dt=dt, tdamp=m, mnode_scale=mn)))
     specs += [("ens", "ens.p%g.seed%d" % (pert, s), dict(dt=dref, seed=s, pert=pert)) for s in seeds]
     if cfg.get("acc_tiny", True):   # pert 1e-9 m/s
         specs.append(("tiny", "ens.seed1", dict(dt=dref, seed=1)))
@@ -168,7 +174,7 @@ def run(cfg, log=print, jobs=1):
     spread, spread_pre = max(loo), max(loo_pre)
     floor = [pre_err(E[k]) for k in range(1, n)]   # perturbed members vs the unperturbed reference
     res = {"prepared_sample": os.path.relpath(prep, ROOT), "strain_max": smax, "run": cfg.get("acc_run", "c"),
-           "tshare_stable": tshare,
+           "tshare_stable": tshare, "sweep_mnode_scale": cfg.get("acc_mnode", 1),
            "dt_ref": dref, "ensemble_seeds": ens_seeds, "perturbation_velocity_m_s": 1e-9,
            "window_s": WINDOW, "eps_peak": eps_peak, "ratio_peak_ensemble_mean": float(smooth[ip]),
            "strain_grid": [float(grid[0]), float(grid[-1]), 0.00025],
