@@ -18,16 +18,17 @@ same number of warm-up and timed steps.  Separate processes, interleaved,
 [min, max]), LAMMPS's breakdown; scene_vs_grains_cylinder = S / G per step,
 node_vs_grain_cost = ((S - G) / nodes) / (G / grains), both per repetition
 (S and G of the same round), the guard's share (S - S_noguard) / S and
-threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster).
+threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster);
+largest_dt_passing is taken from the accuracy benchmark's files.
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
 its symbols' shares of the samples ("where a node's time goes").  Writes
-bench/results/scene.json (commit, CPU model, commands); the keys of issue
-20 that this script does not measure are null with the reason."""
-import gzip, os, shutil, subprocess, sys
+bench/results/scene.json (commit, CPU model, commands); the key of issue
+20 that nothing measures yet is null with the reason."""
+import gzip, json, os, shutil, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import (BUILD, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
+from benchlib import (BUILD, RESULTS, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
                       repeat, shown, stamp, stats, write_json)
 
 TRI = os.path.join(ROOT, "examples", "triaxial")
@@ -87,6 +88,23 @@ def perf_profile(a, prep, lmp, nseg):
                 name = " ".join(x for x in w[2:] if x != "-")
                 shares[name] = pct
     return {"command": " ".join(cmd), "percent_of_samples": shares}
+
+
+def largest_dt_passing():
+    """the accuracy benchmark's largest dt that passes its three criteria with
+    every smaller dt of its sweep (bench/results/accuracy_tshare3*_dts.json,
+    run_all.py --only accuracy --tshare 3 --dts ... [--mnode F]), per setting;
+    None where those files are not there"""
+    out = {}
+    for tag, name in (("tshare3", "accuracy_tshare3_dts.json"), ("tshare3_mnode1.5", "accuracy_tshare3_mnode1.5_dts.json"),
+                      ("tshare3_mnode2", "accuracy_tshare3_mnode2_dts.json")):
+        path = os.path.join(RESULTS, name)
+        if os.path.exists(path):
+            with open(path) as f:
+                r = json.load(f)
+            out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"), "source": "bench/results/" + name,
+                        "sweep": [e["dt"] for e in r["sweep"]["stable"]]}
+    return out or None
 
 
 def run_vars(a, out, nseg, guard="yes"):
@@ -159,9 +177,11 @@ def main():
                               for v in variants},
         scene_vs_grains_cylinder=stats(ratio), node_vs_grain_cost=stats(node), guard_share_of_scene=stats(guard),
         threads_vs_ranks=stats(threads),
-        largest_dt_passing=None, run_a_speedup_vs_tshare3_dt3e6=None,
-        not_measured={"largest_dt_passing": "the time-vs-error benchmark (bench/accuracy) of a new dashpot: not run",
-                      "run_a_speedup_vs_tshare3_dt3e6": "no new recommended settings yet"},
+        largest_dt_passing=largest_dt_passing(),
+        run_a_speedup_vs_tshare3_dt3e6=None,
+        not_measured={"run_a_speedup_vs_tshare3_dt3e6": "run (a) to 25 % at the paper's scale, about 1.5 h "
+                      "per setting on 2 cores: not run; the only passing setting with a larger step, "
+                      "mnode_scale 2 at 4e-6 s, takes 0.75 of the steps"},
         targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
     if a.perf:
         res["perf_1rank_S"] = perf_profile(a, prep, a.lmp, nseg)

@@ -19,8 +19,10 @@ recorder):
   * the membrane's paper-scale case runs in.membrane_relaxed's A and B
     interleaved from the prepared sample and reports B on top of A;
   * bench/scene: in.run's steps per 0.1 % of strain (run a and c) from the
-    sample's H0, and the timed part of a run without its warm-up segment.
+    sample's H0, the timed part of a run without its warm-up segment, and
+    the largest passing dt read from the accuracy benchmark's files.
 """
+import json
 import os
 import sys
 import tempfile
@@ -264,6 +266,17 @@ class Scene(unittest.TestCase):
         t = bench_scene.timed(runs, 1)
         self.assertEqual((t["loop"], t["steps"], t["atoms"]), (5.0, 500, 7))
         self.assertEqual((t["sections"]["Pair"], t["sections"]["Bond"], t["sections"]["Modify"]), (4.0, 0.25, 0.0))
+
+    def test_largest_dt_from_the_accuracy_files(self):
+        with tempfile.TemporaryDirectory() as d:
+            with mock.patch.object(bench_scene, "RESULTS", d):
+                self.assertIsNone(bench_scene.largest_dt_passing())
+                with open(os.path.join(d, "accuracy_tshare3_mnode2_dts.json"), "w") as f:
+                    json.dump({"largest_dt_all_smaller_pass_stable": 4e-6,
+                               "sweep": {"stable": [{"dt": 2e-6}, {"dt": 4e-6}]}}, f)
+                r = bench_scene.largest_dt_passing()
+        self.assertEqual(list(r), ["tshare3_mnode2"])
+        self.assertEqual((r["tshare3_mnode2"]["dt"], r["tshare3_mnode2"]["sweep"]), (4e-6, [2e-6, 4e-6]))
 
 
 if __name__ == "__main__":
