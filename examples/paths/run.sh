@@ -32,9 +32,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 lmp=${3:-$here/../../build/lmp}
 case $p in
   strain) pv="-var path $p" ;;
-  # the servo lags the stiff first rise of sigma_1 (its first 0.5 % of strain
-  # 2.9 % above p0 at the small scale with the affine start): the platen's
-  # velocity ramps up over RAMP of strain (doc/triaxial_paths.rst)
+  # the servo cannot follow the stiff first rise of sigma_1 at the platen's
+  # full speed: its velocity ramps up over RAMP of strain
+  # (doc/triaxial_paths.rst, the servo)
   meanp) pv="-var path $p -var start ramp -var ramp ${RAMP:-0.015}" ;;
   # the undrained servo's gain (scale.*) needs the smaller time step past
   # 20 times sigma_c (doc/triaxial_paths.rst, The gains per scale)
