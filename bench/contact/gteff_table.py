@@ -14,10 +14,9 @@ grain-node (a node of d_node, rho_node):
   * per body (a scheme of issue 20, not implemented): 1/m_t = n_i k_i / m_i
     + n_j k_j / m_j with k = 7/2 for a rotating sphere (1/m + R^2/I), 1 for
     a node (fix nve: it does not rotate), 0 for a wall, and n the body's
-    contacts: z-grain for a grain (default 5.6: 2 x 70,690 grain-grain plus
-    10,682 grain-node contacts on 27,000 grains at the paper's scale,
-    bench/README.md), z-node for a node (>= 1; 10,682 contacts on 14,904
-    nodes, 0.72).
+    contacts: z-grain for a grain (default 5.6, the contacts per grain of
+    the paper-scale sample in bench/README.md, membrane), z-node for a node
+    (at least 1; that sample has fewer than one per node).
 Writes bench/results/gteff.json and prints the table."""
 import math, os, sys
 
