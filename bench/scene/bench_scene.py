@@ -3,7 +3,7 @@
 paper's scale from the committed prepared sample:
 
     /usr/bin/python3 bench/scene/bench_scene.py [--np 2] [--reps 3] [--run a]
-        [--dt 3e-6] [--tshare 3] [--segments 2] [--perf] [--lmp LMP]
+        [--dt 3e-6] [--tshare 3] [--segments 2] [--perf] [--pair] [--lmp LMP]
 
 S = examples/triaxial/in.run itself (run a: the platen at u0 s with free
 tilt; its curve, path file, guard, membrane, seals, fix balance), one
@@ -21,7 +21,10 @@ node_vs_grain_cost = ((S - G) / nodes) / (G / grains), both per repetition
 threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster);
 largest_dt_passing is taken from the accuracy benchmark's files.
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
-its symbols' shares of the samples ("where a node's time goes").  Writes
+its symbols' shares of the samples ("where a node's time goes").
+--pair (instead of all that; with --dt 1e-6 --np 1 for issue 20's measure):
+G's grains with the pair style's default, with tshare 3 and with LAMMPS's
+gran/hertz/history, interleaved: bench/results/scene_pair.json.  Writes
 bench/results/scene.json (commit, CPU model, commands); the key of issue
 20 that nothing measures yet is null with the reason."""
 import gzip, json, os, shutil, subprocess, sys
@@ -113,6 +116,48 @@ def run_vars(a, out, nseg, guard="yes"):
             "strain_max": "%.3f" % (0.001 * (1 + a.segments)), "dstrain": 0.001, "guard": guard}
 
 
+def pair_vs_hertz(a, prep, base):
+    """--pair: the grains of in.scene_grains at --dt with the pair style's
+    default (no keywords), with tshare 3 and with LAMMPS's gran/hertz/history,
+    interleaved; the ratios of the Pair section and of the loop per step to
+    gran/hertz/history's, per repetition (results/scene_pair.json)"""
+    variants = {"default": {"tshare": 1}, "tshare3": {"tshare": 3}, "hertz": {"tshare": 1, "hertz": "yes"}}
+    nwarm, nsteps = 1000, 3000
+
+    def one(v, rep):
+        out = os.path.join(base, "pair.%s.%d" % (v, rep))
+        shutil.rmtree(out, ignore_errors=True)
+        os.makedirs(out)
+        log = os.path.join(out, "log")
+        var = dict({"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "nwarm": nwarm, "nsteps": nsteps},
+                   **variants[v])
+        cmd = lmp_command(os.path.join(ROOT, "bench", "scene", "in.scene_grains"), log, var, np=a.np, lmp=a.lmp)
+        if subprocess.run(cmd, cwd=TRI, env=lmp_env(1), stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL).returncode != 0:
+            sys.exit("bench_scene: %s failed, see %s" % (v, log))
+        return shown("examples/triaxial", " ".join(cmd), ROOT + "/"), timed(parse_runs(log), 1)
+
+    head = stamp()
+    runs, cmds = repeat(list(variants), a.reps, one)
+    res = dict(head, settings={"dt": a.dt, "ranks": a.np, "run": a.run, "warmup_steps": nwarm, "steps_timed": nsteps,
+                               "repetitions": a.reps, "grains": runs["hertz"][0]["atoms"],
+                               "sample": "examples/triaxial/reference-paper/state/prep.restart.gz"},
+               commands=cmds, variants={"default": "pair_style gran/fazekas/history (no keywords: tdamp stable, "
+                                        "tshare 1)", "tshare3": "pair_style gran/fazekas/history tshare 3",
+                                        "hertz": "pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1"})
+    for v in ("default", "tshare3"):
+        res["%s_vs_hertz_pair" % v] = stats([r["sections"]["Pair"] / h["sections"]["Pair"]
+                                             for r, h in zip(runs[v], runs["hertz"])])
+        res["%s_vs_hertz_loop" % v] = stats([r["loop"] / h["loop"] for r, h in zip(runs[v], runs["hertz"])])
+    res["pair_per_step_s"] = {v: stats([r["sections"]["Pair"] / r["steps"] for r in runs[v]]) for v in variants}
+    path = write_json("scene_pair.json", res)
+    for v in ("default", "tshare3"):
+        print("%-8s / gran/hertz/history: Pair %.3f [%.3f, %.3f], loop %.3f" % (
+            v, res["%s_vs_hertz_pair" % v]["median"], res["%s_vs_hertz_pair" % v]["min"],
+            res["%s_vs_hertz_pair" % v]["max"], res["%s_vs_hertz_loop" % v]["median"]))
+    print("wrote", path)
+
+
 def main():
     ap = arguments(__doc__, lmp=True)
     ap.add_argument("--np", type=int, default=2)
@@ -122,7 +167,12 @@ def main():
     ap.add_argument("--tshare", type=int, default=3)
     ap.add_argument("--segments", type=int, default=2)
     ap.add_argument("--perf", action="store_true")
+    ap.add_argument("--pair", action="store_true",
+                    help="instead: the pair style's cost against gran/hertz/history on the grains (pair_vs_hertz)")
     a = ap.parse_args()
+    if a.pair:
+        base = os.path.join(BUILD, "scene")
+        return pair_vs_hertz(a, prepared(os.path.join(base, "prep")), base)
     head = stamp()    # the machine's load before the runs
     base = os.path.join(BUILD, "scene")
     prep = prepared(os.path.join(base, "prep"))

@@ -20,7 +20,8 @@ recorder):
     interleaved from the prepared sample and reports B on top of A;
   * bench/scene: in.run's steps per 0.1 % of strain (run a and c) from the
     sample's H0, the timed part of a run without its warm-up segment, and
-    the largest passing dt read from the accuracy benchmark's files.
+    the largest passing dt read from the accuracy benchmark's files, and
+    the pair style against gran/hertz/history per repetition (--pair).
 """
 import json
 import os
@@ -277,6 +278,41 @@ class Scene(unittest.TestCase):
                 r = bench_scene.largest_dt_passing()
         self.assertEqual(list(r), ["tshare3_mnode2"])
         self.assertEqual((r["tshare3_mnode2"]["dt"], r["tshare3_mnode2"]["sweep"]), (4e-6, [2e-6, 4e-6]))
+
+    def test_pair_against_hertz_per_repetition(self):
+        # Pair 1.2 s per run of hertz, default 1.5 / 1.2 / 1.8 against 1.2 / 1.0 / 1.5
+        pair = {("hertz", 0): 1.2, ("hertz", 1): 1.0, ("hertz", 2): 1.5, ("default", 0): 1.5,
+                ("default", 1): 1.2, ("default", 2): 1.8, ("tshare3", 0): 1.2, ("tshare3", 1): 0.9,
+                ("tshare3", 2): 1.5}
+        seen = []
+
+        def fake_run(cmd, **kw):
+            seen.append(cmd)
+            return mock.Mock(returncode=0)
+
+        def fake_parse(log):
+            v, rep = os.path.basename(os.path.dirname(log)).split(".")[1:]
+            p = pair[(v, int(rep))]
+            return [{"loop": 9.0, "steps": 10, "atoms": 5, "sections": {}},
+                    {"loop": 2 * p, "steps": 3000, "atoms": 27000, "sections": {"Pair": p}}]
+
+        written = {}
+        with tempfile.TemporaryDirectory() as d:
+            a = mock.Mock(run="a", dt=1e-6, np=1, reps=3, lmp="lmp")
+            with mock.patch.object(bench_scene.subprocess, "run", fake_run), \
+                    mock.patch.object(bench_scene, "stamp", lambda: {}), \
+                    mock.patch.object(bench_scene, "parse_runs", fake_parse), \
+                    mock.patch.object(bench_scene, "write_json", lambda name, res: written.update({name: res})), \
+                    mock.patch("builtins.print"):
+                bench_scene.pair_vs_hertz(a, d, d)
+        # 3 variants x 3 repetitions, interleaved; hertz runs with -var hertz yes only
+        self.assertEqual(len(seen), 9)
+        self.assertEqual(sum("hertz" in c for c in seen), 3)
+        r = written["scene_pair.json"]
+        self.assertEqual([round(x, 5) for x in r["default_vs_hertz_pair"]["values"]], [1.25, 1.2, 1.2])
+        self.assertAlmostEqual(r["tshare3_vs_hertz_pair"]["median"], 1.0)
+        self.assertAlmostEqual(r["default_vs_hertz_loop"]["median"], 1.2)   # loop = 2 Pair here
+        self.assertEqual(r["settings"]["steps_timed"], 3000)
 
 
 if __name__ == "__main__":
