@@ -31,11 +31,13 @@ import gzip, json, os, shutil, subprocess, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
-from benchlib import (BUILD, RESULTS, ROOT, arguments, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
+from benchlib import (BUILD, RESULTS, ROOT, arguments, fmt, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
                       repeat, shown, stamp, stats, write_json)
 
 TRI = os.path.join(ROOT, "examples", "triaxial")
 PREP = os.path.join(TRI, "reference-paper")
+GRAINS = os.path.join(ROOT, "bench", "scene", "in.scene_grains")
+BASE = os.path.join(BUILD, "scene")
 SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Modify", "Other")
 
 
@@ -52,17 +54,18 @@ def prepared(folder):
     return folder
 
 
-def steps_per_segment(prep, dt, run):
-    """in.run's steps per 0.001 of strain: 0.001 H0 / (u dt), u = u0 s (a, b)
-    or 2 u0 s (c, d), u0 = 1e-2 m/s, s = 1 at the paper's scale"""
-    h0 = float(read_vars(os.path.join(prep, "prep.vars"))["H0"])
+def steps_per_segment(h0, dt, run):
+    """in.run's steps per 0.001 of strain of a sample of height h0: 0.001 H0 /
+    (u dt), u = u0 s (a, b) or 2 u0 s (c, d), u0 = 1e-2 m/s, s = 1 at the
+    paper's scale"""
     u = 1e-2 * (2 if run in "cd" else 1)
     return int(round(0.001 * h0 / (u * dt)))
 
 
-def timed(runs, nskip):
-    """the loop time, steps and breakdown summed over runs[nskip:]"""
-    rs = runs[nskip:]
+def timed(runs):
+    """the loop time, steps and breakdown summed over the runs after the
+    first (the warm-up)"""
+    rs = runs[1:]
     return {"loop": sum(r["loop"] for r in rs), "steps": sum(r["steps"] for r in rs),
             "atoms": rs[-1]["atoms"], "sections": {k: sum(r["sections"].get(k, 0.0) for r in rs) for k in SECTIONS}}
 
@@ -71,15 +74,10 @@ def perf_profile(a, prep, lmp, nseg):
     """shares of the perf samples per symbol of one S run on 1 rank"""
     if not shutil.which("perf"):
         return {"skipped": "perf not found"}
-    out = os.path.join(BUILD, "scene", "perf")
-    shutil.rmtree(out, ignore_errors=True)    # in.run would continue from a restart left there
-    os.makedirs(out)
-    for f in ("prep.restart", "prep.vars"):
-        shutil.copy(os.path.join(prep, f), out)
-    data = os.path.join(out, "perf.data")
-    cmd = ["perf", "record", "-F", "499", "-o", data] + lmp_command(
-        "in.run", os.path.join(out, "log.run_%s" % a.run), run_vars(a, out, nseg), np=1, lmp=lmp)
-    subprocess.run(cmd, cwd=TRI, env=lmp_env(1), check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    data = os.path.join(BASE, "perf.data")
+    cmd, _ = launch("perf", "in.run", run_vars(a, os.path.join(BASE, "perf"), nseg), 1, lmp,
+                    links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")],
+                    prefix=["perf", "record", "-F", "499", "-o", data])
     rep = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
                          capture_output=True, text=True).stdout
     shares = {}
@@ -90,7 +88,7 @@ def perf_profile(a, prep, lmp, nseg):
             if pct >= 0.2:
                 name = " ".join(x for x in w[2:] if x != "-")
                 shares[name] = pct
-    return {"command": " ".join(cmd), "percent_of_samples": shares}
+    return {"command": cmd, "percent_of_samples": shares}
 
 
 def largest_dt_passing():
@@ -110,13 +108,33 @@ def largest_dt_passing():
     return out or None
 
 
+def launch(name, infile, var, np, lmp, omp=None, links=(), prefix=()):
+    """one LAMMPS run of infile from examples/triaxial in a fresh folder
+    BASE/name (in.run's -var out; with links to the files links): np ranks
+    or, with omp, one rank with omp threads of -sf omp; its command after
+    prefix (e.g. perf record).  Returns the command as the results record it
+    and timed() of its log (exits when LAMMPS fails)"""
+    out = os.path.join(BASE, name)
+    shutil.rmtree(out, ignore_errors=True)    # in.run would continue from a restart left there
+    os.makedirs(out)
+    for f in links:
+        os.symlink(f, os.path.join(out, os.path.basename(f)))
+    log = os.path.join(out, "log")
+    cmd = list(prefix) + lmp_command(infile, log, var, np=1 if omp else np, lmp=lmp,
+                                     extra=["-sf", "omp", "-pk", "omp", str(omp)] if omp else None)
+    r = subprocess.run(cmd, cwd=TRI, env=lmp_env(omp or 1), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if r.returncode != 0:
+        sys.exit("bench_scene: %s failed (%d), see %s" % (name, r.returncode, log))
+    return shown("examples/triaxial", " ".join(cmd), ROOT + "/", omp=omp), timed(parse_runs(log))
+
+
 def run_vars(a, out, nseg, guard="yes"):
     """in.run's variables of variant S"""
     return {"scale": "paper", "out": out, "run": a.run, "dt": a.dt, "tshare": a.tshare,
             "strain_max": "%.3f" % (0.001 * (1 + a.segments)), "dstrain": 0.001, "guard": guard}
 
 
-def pair_vs_hertz(a, prep, base):
+def pair_vs_hertz(a, prep, head):
     """--pair: the grains of in.scene_grains at --dt with the pair style's
     default (no keywords), with tshare 3 and with LAMMPS's gran/hertz/history,
     interleaved; the ratios of the Pair section and of the loop per step to
@@ -125,19 +143,10 @@ def pair_vs_hertz(a, prep, base):
     nwarm, nsteps = 1000, 3000
 
     def one(v, rep):
-        out = os.path.join(base, "pair.%s.%d" % (v, rep))
-        shutil.rmtree(out, ignore_errors=True)
-        os.makedirs(out)
-        log = os.path.join(out, "log")
         var = dict({"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "nwarm": nwarm, "nsteps": nsteps},
                    **variants[v])
-        cmd = lmp_command(os.path.join(ROOT, "bench", "scene", "in.scene_grains"), log, var, np=a.np, lmp=a.lmp)
-        if subprocess.run(cmd, cwd=TRI, env=lmp_env(1), stdout=subprocess.DEVNULL,
-                          stderr=subprocess.DEVNULL).returncode != 0:
-            sys.exit("bench_scene: %s failed, see %s" % (v, log))
-        return shown("examples/triaxial", " ".join(cmd), ROOT + "/"), timed(parse_runs(log), 1)
+        return launch("pair.%s.%d" % (v, rep), GRAINS, var, a.np, a.lmp)
 
-    head = stamp()
     runs, cmds = repeat(list(variants), a.reps, one)
     res = dict(head, settings={"dt": a.dt, "ranks": a.np, "run": a.run, "warmup_steps": nwarm, "steps_timed": nsteps,
                                "repetitions": a.reps, "grains": runs["hertz"][0]["atoms"],
@@ -152,9 +161,8 @@ def pair_vs_hertz(a, prep, base):
     res["pair_per_step_s"] = {v: stats([r["sections"]["Pair"] / r["steps"] for r in runs[v]]) for v in variants}
     path = write_json("scene_pair.json", res)
     for v in ("default", "tshare3"):
-        print("%-8s / gran/hertz/history: Pair %.3f [%.3f, %.3f], loop %.3f" % (
-            v, res["%s_vs_hertz_pair" % v]["median"], res["%s_vs_hertz_pair" % v]["min"],
-            res["%s_vs_hertz_pair" % v]["max"], res["%s_vs_hertz_loop" % v]["median"]))
+        print("%-8s / gran/hertz/history: Pair %s, loop %s" % (
+            v, fmt(res["%s_vs_hertz_pair" % v], "%.3f"), fmt(res["%s_vs_hertz_loop" % v], "%.3f")))
     print("wrote", path)
 
 
@@ -170,38 +178,21 @@ def main():
     ap.add_argument("--pair", action="store_true",
                     help="instead: the pair style's cost against gran/hertz/history on the grains (pair_vs_hertz)")
     a = ap.parse_args()
-    if a.pair:
-        base = os.path.join(BUILD, "scene")
-        return pair_vs_hertz(a, prepared(os.path.join(base, "prep")), base)
     head = stamp()    # the machine's load before the runs
-    base = os.path.join(BUILD, "scene")
-    prep = prepared(os.path.join(base, "prep"))
-    nseg = steps_per_segment(prep, a.dt, a.run)
+    prep = prepared(os.path.join(BASE, "prep"))
+    if a.pair:
+        return pair_vs_hertz(a, prep, head)
     pv = read_vars(os.path.join(prep, "prep.vars"))
+    nseg = steps_per_segment(float(pv["H0"]), a.dt, a.run)
 
     def one(v, rep):
-        out = os.path.join(base, "%s.%d" % (v, rep))
-        shutil.rmtree(out, ignore_errors=True)
-        os.makedirs(out)
-        log = os.path.join(out, "log")
+        name = "%s.%d" % (v, rep)
         if v == "G":
-            infile, nskip = os.path.join(ROOT, "bench", "scene", "in.scene_grains"), 1
-            var = {"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare,
-                   "nwarm": nseg, "nsteps": nseg * a.segments}
-        else:
-            for f in ("prep.restart", "prep.vars"):
-                os.symlink(os.path.join(prep, f), os.path.join(out, f))
-            infile, nskip = "in.run", 1
-            var = run_vars(a, out, nseg, "no" if v == "S_noguard" else "yes")
-        omp = v == "S_omp"
-        cmd = lmp_command(infile, log, var, np=1 if omp else a.np, lmp=a.lmp,
-                          extra=["-sf", "omp", "-pk", "omp", str(a.np)] if omp else None)
-        r = subprocess.run(cmd, cwd=TRI, env=lmp_env(a.np if omp else 1), stdout=subprocess.DEVNULL,
-                           stderr=subprocess.DEVNULL)
-        if r.returncode != 0:
-            sys.exit("bench_scene: %s failed (%d), see %s" % (v, r.returncode, log))
-        return shown("examples/triaxial", " ".join(cmd), ROOT + "/", omp=a.np if omp else None), \
-            timed(parse_runs(log), nskip)
+            return launch(name, GRAINS, {"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare,
+                                         "nwarm": nseg, "nsteps": nseg * a.segments}, a.np, a.lmp)
+        return launch(name, "in.run", run_vars(a, os.path.join(BASE, name), nseg, "no" if v == "S_noguard" else "yes"),
+                      a.np, a.lmp, omp=a.np if v == "S_omp" else None,
+                      links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")])
 
     variants = ["S", "G", "S_noguard", "S_omp"]
     runs, cmds = repeat(variants, a.reps, one)
@@ -237,14 +228,12 @@ def main():
         res["perf_1rank_S"] = perf_profile(a, prep, a.lmp, nseg)
     path = write_json("scene.json", res)
     for v in variants:
-        print("%-10s %.3f ms per step [%.3f, %.3f]" % (v, 1e3 * res["per_step_s"][v]["median"],
-                                                     1e3 * res["per_step_s"][v]["min"], 1e3 * res["per_step_s"][v]["max"]))
-    print("scene / grains in a cylinder: %.3f [%.3f, %.3f]; a node / a grain: %.3f [%.3f, %.3f]; guard %.1f %%" % (
-        res["scene_vs_grains_cylinder"]["median"], res["scene_vs_grains_cylinder"]["min"],
-        res["scene_vs_grains_cylinder"]["max"], res["node_vs_grain_cost"]["median"], res["node_vs_grain_cost"]["min"],
-        res["node_vs_grain_cost"]["max"], 100 * res["guard_share_of_scene"]["median"]))
-    print("1 rank x %d threads / %d ranks: %.3f [%.3f, %.3f]" % (
-        a.np, a.np, res["threads_vs_ranks"]["median"], res["threads_vs_ranks"]["min"], res["threads_vs_ranks"]["max"]))
+        print("%-10s %s ms per step" % (v, fmt({k: 1e3 * x for k, x in res["per_step_s"][v].items()
+                                                   if k in ("median", "min", "max")}, "%.3f")))
+    print("scene / grains in a cylinder: %s; a node / a grain: %s; guard %.1f %%" % (
+        fmt(res["scene_vs_grains_cylinder"], "%.3f"), fmt(res["node_vs_grain_cost"], "%.3f"),
+        100 * res["guard_share_of_scene"]["median"]))
+    print("1 rank x %d threads / %d ranks: %s" % (a.np, a.np, fmt(res["threads_vs_ranks"], "%.3f")))
     print("wrote", path)
 
 

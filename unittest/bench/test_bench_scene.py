@@ -255,16 +255,13 @@ class MembranePaper(Recorded):
 
 class Scene(unittest.TestCase):
     def test_segments_and_timed_part(self):
-        with tempfile.TemporaryDirectory() as d:
-            with open(os.path.join(d, "prep.vars"), "w") as f:
-                f.write("variable H0 equal 0.0478560932596714\n")
-            # in.run prints 15952 steps per 0.01 of strain for run a at 3 us
-            self.assertEqual(bench_scene.steps_per_segment(d, 3e-6, "a"), 1595)
-            self.assertEqual(bench_scene.steps_per_segment(d, 3e-6, "c"), 798)
+        # in.run prints 15952 steps per 0.01 of strain for run a at 3 us
+        self.assertEqual(bench_scene.steps_per_segment(0.0478560932596714, 3e-6, "a"), 1595)
+        self.assertEqual(bench_scene.steps_per_segment(0.0478560932596714, 3e-6, "c"), 798)
         runs = [{"loop": 9.0, "steps": 100, "atoms": 5, "sections": {"Pair": 8.0}},
                 {"loop": 2.0, "steps": 200, "atoms": 7, "sections": {"Pair": 1.5, "Bond": 0.25}},
                 {"loop": 3.0, "steps": 300, "atoms": 7, "sections": {"Pair": 2.5}}]
-        t = bench_scene.timed(runs, 1)
+        t = bench_scene.timed(runs)
         self.assertEqual((t["loop"], t["steps"], t["atoms"]), (5.0, 500, 7))
         self.assertEqual((t["sections"]["Pair"], t["sections"]["Bond"], t["sections"]["Modify"]), (4.0, 0.25, 0.0))
 
@@ -300,11 +297,11 @@ class Scene(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             a = mock.Mock(run="a", dt=1e-6, np=1, reps=3, lmp="lmp")
             with mock.patch.object(bench_scene.subprocess, "run", fake_run), \
-                    mock.patch.object(bench_scene, "stamp", lambda: {}), \
+                    mock.patch.object(bench_scene, "BASE", d), \
                     mock.patch.object(bench_scene, "parse_runs", fake_parse), \
                     mock.patch.object(bench_scene, "write_json", lambda name, res: written.update({name: res})), \
                     mock.patch("builtins.print"):
-                bench_scene.pair_vs_hertz(a, d, d)
+                bench_scene.pair_vs_hertz(a, d, {})
         # 3 variants x 3 repetitions, interleaved; hertz runs with -var hertz yes only
         self.assertEqual(len(seen), 9)
         self.assertEqual(sum("hertz" in c for c in seen), 3)
