@@ -55,7 +55,7 @@ t1=$(date +%s)
 for r in $runs; do
   # a run goes on from its restart only with the options that made it (the
   # final strain may grow): others would continue it silently as another test
-  opts="dt ${DT:-3e-6} tshare ${TSHARE:-3} ${RUNVARS}"
+  opts="-var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} ${RUNVARS}"
   if [ -f "$out/restart.run_$r" ]; then
     if [ -f "$out/options.run_$r" ] && [ "$(cat "$out/options.run_$r")" != "$opts" ]; then
       echo "ERROR: run.sh: $out/restart.run_$r was made with the options '$(cat "$out/options.run_$r")', not '$opts': remove it (or the folder) for a fresh run"
@@ -66,7 +66,7 @@ for r in $runs; do
     echo "$opts" > "$out/options.run_$r"
   fi
   (cd "$frozen" && mpirun -np $NP "$lmp" -var scale $scale -var out "$out" -var pdir "$frozen" -var run $r \
-      -var strain_max $strain -var dt ${DT:-3e-6} -var tshare ${TSHARE:-3} ${RUNVARS} \
+      -var strain_max $strain $opts \
       -in in.run -log "$out/log.run_$r" > "$out/screen.run_$r")
   grep '^RUN' "$out/log.run_$r" | head -2
   grep '^PROGRESS' "$out/log.run_$r" | tail -1
