@@ -32,6 +32,8 @@ action membrane_contact.h
 action membrane_compile.h
 action bond_membrane.cpp
 action bond_membrane.h
+action fix_membrane_contacts.cpp
+action fix_membrane_contacts.h
 action fix_membrane_facets.cpp
 action fix_membrane_facets.h
 action fix_membrane_pressure.cpp

@@ -25,6 +25,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_membrane_contacts.h"
 #include "gran_sub_mod.h"
 #include "gran_sub_mod_normal.h"
 #include "gran_sub_mod_tangential.h"
@@ -256,9 +257,26 @@ int FixPlatenContact::modify_param(int narg, char **arg)
     delete model;
     model = gm;
     if (!same) allocate_history();
+    use_counts();
     return n;
   }
   return 0;
+}
+
+/* ----------------------------------------------------------------------
+   tangential fazekas/body needs the bodies' contact counts: created here
+   (after the constructor, or by fix_modify), not in init(), so that a
+   restart file's counts reach them
+------------------------------------------------------------------------- */
+
+void FixPlatenContact::post_constructor()
+{
+  use_counts();
+}
+
+void FixPlatenContact::use_counts()
+{
+  if (model->tangential_model->name == "fazekas/body") FixMembraneContacts::use(lmp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -470,6 +488,7 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
     cross3(omega, rc, vwall);
     vwall[2] += vz;
 
+    model->i = i;
     model->meff = rmass[i];
     model->vi = v[i];
     model->omegai = atomomega[i];

@@ -41,6 +41,7 @@ class FixPlatenContact : public Fix {
   void post_force_respa(int, int, int) override;
   void reset_dt() override;
   int modify_param(int, char **) override;
+  void post_constructor() override;
   double compute_scalar() override;
 
   double memory_usage() override;
@@ -106,6 +107,7 @@ class FixPlatenContact : public Fix {
   int callbacks;    // 1 once the atom callbacks are registered
   int parse_model(class Granular_NS::GranularModel *, int, char **, int);
   void allocate_history();
+  void use_counts();
   void set_energy_model();
   void build_candidates();
   template <bool ETALLY> void contact_loop(double *sums);

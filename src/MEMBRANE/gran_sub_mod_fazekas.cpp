@@ -15,7 +15,10 @@
 
 #include "gran_sub_mod_fazekas.h"
 
+#include "atom.h"
 #include "error.h"
+#include "fix_membrane_contacts.h"
+#include "force.h"
 #include "granular_model.h"
 #include "membrane_contact.h"
 #include "update.h"
@@ -158,4 +161,65 @@ void GranSubModTangentialFazekasShared::coeffs_to_local()
   share = coeffs[3];
   if (!(share >= 1.0))
     error->all(FLERR, "Granular tangential model {}: N must be >= 1 (got {})", name, share);
+}
+
+/* ---------------------------------------------------------------------- */
+
+GranSubModTangentialFazekasBody::GranSubModTangentialFazekasBody(GranularModel *gm,
+                                                                 LAMMPS *lmp) :
+    GranSubModTangentialFazekas(gm, lmp), contacts(nullptr), dt_last(0.0), dt_step(-1)
+{
+  damping_mode = MembraneContact::BODY;
+}
+
+// pair granular's pair_coeff: the counts are kept from here on (fix platen
+// creates them in its constructor's command, a wall cannot: it is being
+// constructed itself)
+void GranSubModTangentialFazekasBody::init()
+{
+  if (gm->contact_type == PAIR) contacts = FixMembraneContacts::use(lmp);
+}
+
+void GranSubModTangentialFazekasBody::calculate_forces()
+{
+  if (!contacts) contacts = FixMembraneContacts::find(lmp);
+  if (!contacts)
+    error->one(FLERR,
+               "Granular tangential model {}: no contact counts (fix {}); only pair granular and "
+               "fix platen keep them",
+               name, FixMembraneContacts::ID);
+  // a change of dt (fix dt/reset) renews every contact's dashpot in that step
+  if (gm->dt != dt_last) {
+    dt_last = gm->dt;
+    dt_step = update->ntimestep;
+  }
+  const int renew = update->setupflag || update->ntimestep == dt_step;
+  // a run's evaluations are counted, its setup's too; not pair granular's
+  // single() (the only caller that asks for the svector)
+  const int counted = !gm->calculate_svector;
+  const int i = gm->i;
+  int *acc = contacts->acc;
+  const double *w = contacts->w;
+  double invmt;
+  if (gm->contact_type == PAIR) {
+    const int j = gm->j;
+    invmt = w[i] + w[j];
+    if (counted) {
+      ++acc[i];
+      if (force->newton_pair || j < atom->nlocal) ++acc[j];
+    }
+  } else {
+    // a wall's side has no mobility; the caller must have set the atom
+    if (i < 0 || i >= atom->nlocal || gm->vi != atom->v[i])
+      error->one(FLERR,
+                 "Granular tangential model {}: this wall does not pass its atom (fix wall/gran); "
+                 "use fix platen or tangential fazekas/shared",
+                 name);
+    invmt = w[i];
+    if (counted) ++acc[i];
+  }
+  double *h = &gm->history[history_index];
+  const double gteff = MembraneContact::contact_damping_body(damp, gm->dt, renew, h, invmt);
+  MembraneContact::tangential_force(k, gteff, mu, gm->normal_model->get_fncrit(), gm->nx, gm->vtr,
+                                    gm->dt, gm->history_update, h, gm->fs);
 }

@@ -13,6 +13,7 @@ GranSubModStyle(fazekas,GranSubModDampingFazekas,DAMPING);
 GranSubModStyle(fazekas,GranSubModTangentialFazekas,TANGENTIAL);
 GranSubModStyle(fazekas/literal,GranSubModTangentialFazekasLiteral,TANGENTIAL);
 GranSubModStyle(fazekas/shared,GranSubModTangentialFazekasShared,TANGENTIAL);
+GranSubModStyle(fazekas/body,GranSubModTangentialFazekasBody,TANGENTIAL);
 // clang-format on
 #else
 
@@ -24,6 +25,7 @@ GranSubModStyle(fazekas/shared,GranSubModTangentialFazekasShared,TANGENTIAL);
 #include "gran_sub_mod_tangential.h"
 
 namespace LAMMPS_NS {
+class FixMembraneContacts;
 namespace Granular_NS {
 
   // normal: kn*delta^(3/2); coefficients kn gn (gn is used by damping fazekas)
@@ -75,6 +77,22 @@ namespace Granular_NS {
    public:
     GranSubModTangentialFazekasShared(class GranularModel *, class LAMMPS *);
     void coeffs_to_local() override;
+  };
+
+  // the stable dashpot of each body's own contacts (pair style
+  // gran/fazekas/history tdamp body, fix MEMBRANE_CONTACTS); coefficients
+  // kt gt mu.  For pair granular and fix platen (which pass the atoms'
+  // indices), not fix wall/gran
+  class GranSubModTangentialFazekasBody : public GranSubModTangentialFazekas {
+   public:
+    GranSubModTangentialFazekasBody(class GranularModel *, class LAMMPS *);
+    void init() override;
+    void calculate_forces() override;
+
+   protected:
+    FixMembraneContacts *contacts;
+    double dt_last;    // dt of the last contact
+    bigint dt_step;    // the step in which dt changed
   };
 
 }    // namespace Granular_NS

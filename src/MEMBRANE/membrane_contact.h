@@ -29,6 +29,11 @@
                 velocity of the two bodies within a step, whatever
                 gt*dt/m_eff is.  N > 1: a body's inertia shared among N
                 contacts (a grain in a packing, tangential_damping()).
+                BODY:    the same with 1/m_t = w_i + w_j, w = n*(7/2)/m for a
+                body with n contacts (fix MEMBRANE_CONTACTS): the dashpots
+                of all of a body's contacts together take out at most its
+                own contact-point velocity in a step, whatever its n
+                (body_damping()).
 
    Contributing author: MEMBRANE developers
 ------------------------------------------------------------------------- */
@@ -41,7 +46,11 @@
 namespace LAMMPS_NS {
 namespace MembraneContact {
 
-  enum TangentialDamping { LITERAL = 0, STABLE = 1 };
+  enum TangentialDamping { LITERAL = 0, STABLE = 1, BODY = 2 };
+
+  // a solid sphere's tangential mobility at its surface times its mass,
+  // m (1/m + R^2/I) = 1 + 5/2
+  static constexpr double SPHERE_MOBILITY = 3.5;
 
   // coefficients of one type pair
   struct Coeffs {
@@ -51,7 +60,8 @@ namespace MembraneContact {
   // per-contact history: the 3d tangential displacement xi, then the stable
   // dashpot's coefficient cached when the contact forms (the exponential is
   // the most expensive part of the law) and the key it was computed for
-  // (gt*dt*share), see contact_damping().  The cache is read with fabs():
+  // (gt*dt*share; BODY: 1/m_t), see contact_damping() and
+  // contact_damping_body().  The cache is read with fabs():
   // LAMMPS stores the partner's copy of a pair history negated.
   static constexpr int NHISTORY = 5;
 
@@ -75,14 +85,36 @@ namespace MembraneContact {
      step, held only by the Coulomb cap.  With share N the saturation is
      m_t/(N dt).  Every share gives gt as dt -> 0. */
 
+  /* the dashpot gt on the tangential mass mt integrated exactly over dt:
+     mt (1 - exp(-gt dt/mt))/dt, gt as dt -> 0, mt/dt past dt ~ mt/gt */
+
+  static inline double exact_damping(double gt, double mt, double dt)
+  {
+    const double a = gt * dt / mt;
+    if (a < 1.0e-8) return gt;
+    return -mt * expm1(-a) / dt;
+  }
+
   static inline double tangential_damping(double gt, double meff, double dt, int mode,
                                           double share = 1.0)
   {
     if (mode == LITERAL || gt == 0.0 || !(meff > 0.0)) return gt;
-    const double mt = (2.0 / 7.0) * meff / share;
-    const double a = gt * dt / mt;
-    if (a < 1.0e-8) return gt;
-    return -mt * expm1(-a) / dt;
+    return exact_damping(gt, (2.0 / 7.0) * meff / share, dt);
+  }
+
+  /* BODY: the dashpot for 1/m_t = w_i + w_j (fix MEMBRANE_CONTACTS's w, a
+     body's n contacts times its mobility 7/(2m), n >= 1; a wall's w is 0).
+     Every contact of body i has gt_eff dt < m_t <= 1/w_i, so its n_i
+     dashpots together change its contact-point velocity by at most
+     sum 7/(2 m_i) gt_eff dt |v_t| < max |v_t| in a step (a Gershgorin
+     bound): the explicit dashpots cannot overshoot, however many contacts
+     a body has.  Two bodies with one contact each:
+     1/m_t = 7/2 (1/m_i + 1/m_j), the STABLE dashpot with tshare 1. */
+
+  static inline double body_damping(double gt, double invmt, double dt)
+  {
+    if (gt == 0.0 || !(invmt > 0.0)) return gt;
+    return exact_damping(gt, 1.0 / invmt, dt);
   }
 
   /* the effective dashpot of a contact with history h (NHISTORY values),
@@ -107,6 +139,27 @@ namespace MembraneContact {
     const double g = tangential_damping(gt, meff(), dt, mode, share);
     h[3] = g;
     h[4] = key;
+    return g;
+  }
+
+  /* BODY's cached dashpot: h[3] the coefficient, h[4] the 1/m_t it was
+     computed for; the exponential is recomputed only when the bodies'
+     counts change it.  renew != 0 (a run's setup, a changed dt) recomputes
+     it for the contact's own last 1/m_t: the setup's evaluation is then the
+     one of the step before it, so a restarted run continues exactly, with
+     counts only from the contact histories.  A new contact takes invmt. */
+
+  static inline double contact_damping_body(double gt, double dt, int renew, double *h,
+                                            double invmt)
+  {
+    if (gt == 0.0) return gt;
+    if (renew) {
+      if (h[4] != 0.0) invmt = fabs(h[4]);
+    } else if (fabs(h[4]) == invmt)
+      return fabs(h[3]);
+    const double g = body_damping(gt, invmt, dt);
+    h[3] = g;
+    h[4] = invmt;
     return g;
   }
 

@@ -21,6 +21,7 @@
 
 #include "bond_membrane.h"
 #include "compute_membrane_outside.h"
+#include "fix_membrane_contacts.h"
 #include "fix_membrane_pressure.h"
 #include "fix_membrane_servo.h"
 #include "fix_platen.h"
@@ -50,6 +51,8 @@ const Entry entries[] = {
      &create_style<PairGranFazekasHistory>, nullptr},
     {"bond", "membrane", "MEMBRANE zero-rest-length damped spring", &create_style<BondMembrane>,
      nullptr},
+    {"fix", "MEMBRANE_CONTACTS", "MEMBRANE bodies' contact counts (internal, tdamp body)",
+     nullptr, &create_with_args<FixMembraneContacts>},
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
      &create_with_args<FixMembranePressure>},
     {"fix", "membrane/servo", "MEMBRANE integral controller (undrained test)", nullptr,

@@ -24,6 +24,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_dummy.h"
+#include "fix_membrane_contacts.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -48,7 +49,7 @@ static const char cite_membrane[] =
 /* ---------------------------------------------------------------------- */
 
 PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), tshare(1.0),
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), contacts(nullptr), dt_last(0.0), dt_renew(0), tshare(1.0),
     dissipation_flag(0), dissipated(0.0), dissipated_total(0.0)
 {
   size_history = MembraneContact::NHISTORY;
@@ -128,6 +129,7 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   update_rigid_masses();
+  note_dt();
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   dissipated +=
       compute_loop_energy(0, list->inum, atom->f, atom->torque,
@@ -135,8 +137,26 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
                             if (evflag)
                               ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1],
                                            fij[2], del[0], del[1], del[2]);
-                          });
+                          },
+                          [acc = contacts_acc()](int k) { ++acc[k]; });
   sum_dissipated();
+}
+
+// whether dt changed since the last force computation (fix dt/reset)
+void PairGranFazekasHistory::note_dt()
+{
+  dt_renew = dt != dt_last;
+  dt_last = dt;
+}
+
+const double *PairGranFazekasHistory::contacts_w() const
+{
+  return contacts->w;
+}
+
+int *PairGranFazekasHistory::contacts_acc() const
+{
+  return contacts ? contacts->acc : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -153,7 +173,7 @@ void PairGranFazekasHistory::sum_dissipated()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/fazekas/history [tdamp stable|literal] [tshare N] [dissipation yes|no]
+   pair_style gran/fazekas/history [tdamp stable|literal|body] [tshare N] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::settings(int narg, char **arg)
@@ -189,15 +209,18 @@ void PairGranFazekasHistory::settings(int narg, char **arg)
         tdamp = MembraneContact::STABLE;
       else if (strcmp(arg[iarg + 1], "literal") == 0)
         tdamp = MembraneContact::LITERAL;
+      else if (strcmp(arg[iarg + 1], "body") == 0)
+        tdamp = MembraneContact::BODY;
       else
         error->all(FLERR,
-                   "Pair style gran/fazekas/history: unknown tdamp value {} (stable or literal)",
+                   "Pair style gran/fazekas/history: unknown tdamp value {} (stable, literal or "
+                   "body)",
                    arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "Pair style gran/fazekas/history: unknown keyword {}", arg[iarg]);
   }
-  if (share_given && tdamp == MembraneContact::LITERAL)
+  if (share_given && tdamp != MembraneContact::STABLE)
     error->all(FLERR, "Pair style gran/fazekas/history: tshare needs tdamp stable");
 }
 
@@ -271,6 +294,16 @@ void PairGranFazekasHistory::init_style()
                "use 'comm_modify vel yes'");
   if (lmp->citeme) lmp->citeme->add(cite_membrane);
   PairGranHookeHistory::init_style();
+  contacts = nullptr;
+  if (tdamp == MembraneContact::BODY) {
+    // a body's mass is its atom's (a frozen atom's mobility is 0): a rigid
+    // body would need its own mobility in fix MEMBRANE_CONTACTS
+    if (fix_rigid)
+      error->all(FLERR,
+                 "Pair style gran/fazekas/history: tdamp body does not support rigid bodies "
+                 "(use tdamp stable)");
+    contacts = FixMembraneContacts::use(lmp);
+  }
 }
 
 double PairGranFazekasHistory::init_one(int i, int j)
@@ -287,7 +320,7 @@ double PairGranFazekasHistory::init_one(int i, int j)
 /* ---------------------------------------------------------------------- */
 
 // restart settings: a code, tdamp + RESTART_CODE (the format version in
-// the code: tdamp is 0 or 1), then the dissipation flag, the energy
+// the code: tdamp is 0, 1 or 2), then the dissipation flag, the energy
 // dissipated so far (summed over the ranks; rank 0 carries it on), the
 // number of the history fix's ID (see use_history_id()) and tshare.  The
 // code was tdamp + 0, 16 and 32 in versions 1-3, which this build refuses.
@@ -311,7 +344,8 @@ void PairGranFazekasHistory::read_restart_settings(FILE *fp)
   if (comm->me == 0) utils::sfread(FLERR, &code, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&code, 1, MPI_INT, 0, world);
   const int mode = code - RESTART_CODE;
-  if (mode != MembraneContact::STABLE && mode != MembraneContact::LITERAL) {
+  if (mode != MembraneContact::STABLE && mode != MembraneContact::LITERAL &&
+      mode != MembraneContact::BODY) {
     if (code >= 0 && code < 16 * (RESTART_VERSION - 1) && code % 16 < 2)
       error->all(FLERR,
                  "Pair style gran/fazekas/history: restart data of format version {}; this build "
@@ -416,8 +450,11 @@ double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   double fij[3], tori[3], torj[3], fn, fs[3];
   const MembraneContact::Coeffs &c = params[itype][jtype];
-  const double gteff =
-      MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp, tshare);
+  // tdamp body: the dashpot of the contact's last evaluation (its cache)
+  const double gteff = tdamp == MembraneContact::BODY
+      ? (xi[4] != 0.0 ? fabs(xi[3])
+                      : MembraneContact::body_damping(c.gt, contacts->w[i] + contacts->w[j], dt))
+      : MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp, tshare);
   MembraneContact::pair_contact(c, gteff, dt, 0, del, rsq, radius[i], radius[j], atom->v[i],
                                 atom->v[j], atom->omega[i], atom->omega[j], xi, fij, tori, torj, fn,
                                 fs);

@@ -45,7 +45,10 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
  protected:
   MembraneContact::Coeffs **params;    // per type pair
-  int tdamp;                           // MembraneContact::STABLE or LITERAL
+  int tdamp;                           // MembraneContact::STABLE, LITERAL or BODY
+  class FixMembraneContacts *contacts;    // the bodies' contact counts (BODY)
+  double dt_last;                         // dt of the last compute()
+  int dt_renew;                           // 1: dt changed since the last compute()
   double tshare;                       // inertia shared by N contacts (STABLE)
   int dissipation_flag;                // 1: tally the dissipated energy
   double dissipated;                   // energy dissipated by this rank's contacts
@@ -56,6 +59,9 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   void allocate_params();
   void update_rigid_masses();
   void use_history_id(int);
+  void note_dt();
+  const double *contacts_w() const;    // fix MEMBRANE_CONTACTS's w
+  int *contacts_acc() const;           // its counts of this step
 
   // effective mass of a pair; a frozen partner (fix freeze) counts as infinite
   double pair_meff(int i, int j) const
@@ -79,13 +85,16 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   // over all ranks: half of a pair with a ghost when newton_pair is off).
   // NEWTON is newton_pair, a template argument as in LAMMPS's /omp pair
   // styles, so that the test of newton_pair is not in the inner loop
-  // (bench/README.md, the pair loop)
-  template <bool ENERGY, bool NEWTON, class Tally>
-  double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally)
+  // (bench/README.md, the pair loop).  With tdamp body, count(k) adds a
+  // contact to atom k's count (an atomic add in the OpenMP style)
+  template <bool ENERGY, bool NEWTON, class Tally, class Count>
+  double compute_loop(int iifrom, int iito, double *const *f, double *const *torque, Tally tally,
+                      Count count)
   {
     const int update_history = update->setupflag ? 0 : 1;
-    // the setup of a run recomputes the cached dashpots (contact_damping())
-    const int renew = !update_history;
+    // the setup of a run recomputes the cached dashpots (contact_damping()),
+    // and tdamp body's after a change of dt (contact_damping_body())
+    const int renew = !update_history || dt_renew;
     double *const *x = atom->x;
     double *const *v = atom->v;
     double *const *omega = atom->omega;
@@ -103,6 +112,7 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
     const double dtl = dt;
     const int mode = tdamp;
     const double share = tshare;
+    const double *wbody = mode == MembraneContact::BODY ? contacts_w() : nullptr;
     constexpr int NH = MembraneContact::NHISTORY;
     double del[3], fij[3], tori[3], torj[3], fn;
     double dissip = 0.0;
@@ -153,11 +163,18 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         touch[jj] = 1;
 
         const MembraneContact::Coeffs &c = ci[type[j]];
-        auto meff = [&]() {
-          return pair_meff(i, j);
-        };
-        const double gteff =
-            MembraneContact::contact_damping(c.gt, dtl, mode, renew, history, meff, share);
+        double gteff;
+        if (wbody) {
+          gteff = MembraneContact::contact_damping_body(c.gt, dtl, renew, history,
+                                                        wbody[i] + wbody[j]);
+          count(i);
+          if (NEWTON || j < nlocal) count(j);
+        } else {
+          auto meff = [&]() {
+            return pair_meff(i, j);
+          };
+          gteff = MembraneContact::contact_damping(c.gt, dtl, mode, renew, history, meff, share);
+        }
         MembraneContact::pair_contact(c, gteff, dtl, update_history, del, rsq, radi, radj, v[i],
                                       v[j], omega[i], omega[j], history, fij, tori, torj, fn,
                                       nullptr, ENERGY ? &en : nullptr);
@@ -201,19 +218,19 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
 
   // the loop with or without the energy bookkeeping; returns the energy
   // dissipated (0 unless the dissipation is tallied)
-  template <class Tally>
+  template <class Tally, class Count>
   double compute_loop_energy(int iifrom, int iito, double *const *f, double *const *torque,
-                             Tally tally)
+                             Tally tally, Count count)
   {
     const bool newton = force->newton_pair;
     const bool energy = dissipation_flag || eflag_either;
     double d;
     if (energy)
-      d = newton ? compute_loop<true, true>(iifrom, iito, f, torque, tally)
-                 : compute_loop<true, false>(iifrom, iito, f, torque, tally);
+      d = newton ? compute_loop<true, true>(iifrom, iito, f, torque, tally, count)
+                 : compute_loop<true, false>(iifrom, iito, f, torque, tally, count);
     else
-      d = newton ? compute_loop<false, true>(iifrom, iito, f, torque, tally)
-                 : compute_loop<false, false>(iifrom, iito, f, torque, tally);
+      d = newton ? compute_loop<false, true>(iifrom, iito, f, torque, tally, count)
+                 : compute_loop<false, false>(iifrom, iito, f, torque, tally, count);
     return dissipation_flag ? d : 0.0;
   }
 };

@@ -37,6 +37,7 @@ void PairGranFazekasHistoryOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   update_rigid_masses();
+  note_dt();
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
@@ -59,6 +60,12 @@ void PairGranFazekasHistoryOMP::compute(int eflag, int vflag)
           if (evflag)
             ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1], fij[2],
                              del[0], del[1], del[2], thr);
+        },
+        [acc = contacts_acc()](int k) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+          ++acc[k];
         });
 #if defined(_OPENMP)
 #pragma omp atomic

@@ -66,6 +66,27 @@ TEST(ContactErrors, PairStyleSettings)
                "Illegal pair_style gran/fazekas/history tshare");
   expect_error(BASE, "pair_style gran/fazekas/history tshare 3 tdamp literal",
                "gran/fazekas/history: tshare needs tdamp stable");
+  expect_error(BASE, "pair_style gran/fazekas/history tdamp body tshare 3",
+               "gran/fazekas/history: tshare needs tdamp stable");
+  expect_error(BASE, "pair_style gran/fazekas/history tdamp bodies",
+               "unknown tdamp value bodies \\(stable, literal or body\\)");
+}
+
+TEST(ContactErrors, BodyDashpot)
+{
+  // (rigid bodies are refused too: this build has no RIGID package to try it)
+  const std::string grains = std::string(BASE) +
+      "comm_modify vel yes\ncreate_atoms 1 single 0.0059 0.005 0.005\nset type 1 diameter "
+      "1e-3\nset type 1 density 7500\n";
+  // fix wall/gran gives the sub-model no atom index: refused at its first contact
+  expect_error(grains + "pair_style gran/fazekas/history tdamp body\npair_coeff * * 1e6 1 1e4 1 "
+                        "0.5\nfix w all wall/gran granular fazekas 1e6 1 damping fazekas "
+                        "tangential fazekas/body 1e4 1 0.5 xplane 0.0046 NULL\n",
+               "run 0", "tangential model fazekas/body: this wall does not pass its atom");
+  expect_error(grains + "pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 "
+                        "0.5\nfix w all wall/gran granular fazekas 1e6 1 damping fazekas "
+                        "tangential fazekas/body 1e4 1 0.5 xplane 0.0046 NULL\n",
+               "run 0", "tangential model fazekas/body: no contact counts");
 }
 
 TEST(ContactErrors, Initialisation)

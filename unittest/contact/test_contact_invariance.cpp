@@ -30,6 +30,9 @@ std::string pair_lines(const std::string &style)
   if (style == "granular")
     return "pair_style granular\npair_coeff * * fazekas 1e6 1 damping fazekas tangential "
            "fazekas 1e4 1 0.5";
+  if (style == "granular body")
+    return "pair_style granular\npair_coeff * * fazekas 1e6 1 damping fazekas tangential "
+           "fazekas/body 1e4 1 0.5";
   return "pair_style " + style + "\npair_coeff * * 1e6 1 1e4 1 0.5";
 }
 
@@ -189,7 +192,10 @@ TEST_P(Invariance, RestartEqualsContinuousRun)
 
 INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
                          ::testing::Values("gran/fazekas/history", "gran/fazekas/history/omp",
-                                           "granular", "gran/fazekas/history tshare 3"),
+                                           "granular", "gran/fazekas/history tshare 3",
+                                           "gran/fazekas/history tdamp body",
+                                           "gran/fazekas/history/omp tdamp body",
+                                           "granular body"),
                          [](const ::testing::TestParamInfo<std::string> &info) {
                            std::string n = info.param;
                            for (auto &c : n)

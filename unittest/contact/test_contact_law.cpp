@@ -112,3 +112,28 @@ TEST(ContactLaw, StableDashpotWithSharedInertia)
     EXPECT_EQ(tangential_damping(gt, meff, 2e-6, LITERAL, share), gt);
   }
 }
+
+TEST(ContactLaw, BodyDashpotBoundsEachBodysContacts)
+{
+  const double gt = 1.0, mi = 2.86e-6, mj = 1.0e-7;
+  const double wi1 = SPHERE_MOBILITY / mi, wj1 = SPHERE_MOBILITY / mj;
+  // one contact on each body: the two-body stable dashpot (to round-off)
+  for (double dt : {1e-7, 1e-6, 5e-6}) {
+    const double meff = mi * mj / (mi + mj);
+    EXPECT_NEAR(body_damping(gt, wi1 + wj1, dt), tangential_damping(gt, meff, dt, STABLE),
+                1e-14 * gt);
+  }
+  // a grain with n contacts to walls (w = 0): the n dashpots together take
+  // out less than the grain's contact-point velocity in a step
+  for (int n : {1, 2, 6, 12})
+    for (double dt : {0.25e-6, 1e-6, 3e-6, 6e-6}) {
+      const double g = body_damping(gt, n * wi1, dt);
+      EXPECT_LE(n * wi1 * g * dt, 1.0) << n << " " << dt;
+      // exact over a step for m_t = 1/(n w)
+      EXPECT_NEAR(1.0 - g * dt * n * wi1, std::exp(-gt * dt * n * wi1), 1e-14);
+    }
+  // dt -> 0: the paper's gt, whatever the counts
+  EXPECT_NEAR(body_damping(gt, 12 * wi1 + 6 * wj1, 1e-13), gt, 1e-4 * gt);
+  // no mobility on either side (two frozen atoms): gt, never a division by 0
+  EXPECT_EQ(body_damping(gt, 0.0, 1e-6), gt);
+}

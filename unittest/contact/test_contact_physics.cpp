@@ -55,6 +55,7 @@ std::string coeff_line(const std::string &types, const std::string &coeffs,
   in >> kn >> gn >> kt >> gt >> mu;
   std::string tang = style == "granular_literal" ? "fazekas/literal"
       : style == "granular_shared"               ? "fazekas/shared"
+      : style == "granular_body"                 ? "fazekas/body"
                                                  : "fazekas";
   return "pair_coeff " + types + " fazekas " + kn + " " + gn + " damping fazekas tangential " +
       tang + " " + kt + " " + gt + " " + mu + (style == "granular_shared" ? " 3" : "");
@@ -65,6 +66,7 @@ std::string law_pair(const std::string &coeffs, const std::string &style)
   std::string ps = style == "pair" ? "gran/fazekas/history"
       : style == "pair_literal"    ? "gran/fazekas/history tdamp literal"
       : style == "pair_shared"     ? "gran/fazekas/history tshare 3"
+      : style == "pair_body"       ? "gran/fazekas/history tdamp body"
                                    : "granular";
   return "pair_style " + ps + "\n" + coeff_line("* *", coeffs, style);
 }
@@ -351,7 +353,7 @@ std::vector<std::vector<double>> dense_run(const std::string &style, const std::
 
 TEST(ContactPhysics, PairStyleEqualsGranularSubModels)
 {
-  for (std::string variant : {"", "_literal", "_shared"}) {
+  for (std::string variant : {"", "_literal", "_shared", "_body"}) {
     // 40 steps: the light type-2 atoms start with 6 % overlaps and leave the
     // box soon after
     auto a = dense_run("pair" + variant, "on", 40);
@@ -485,6 +487,27 @@ TEST(ContactPhysics, SharedInertiaStopsTheDashpotsOvershooting)
   auto t3 = spin_in_ring("gran/fazekas/history tshare 3", nsteps);
   EXPECT_GT(std::abs(t3[0]), 1e-3 * cap);
   for (int k = nsteps - 8; k < nsteps; k++) EXPECT_LT(std::abs(t3[k]), 1e-2 * std::abs(t3[0])) << k;
+}
+
+TEST(ContactPhysics, BodyDashpotDoesNotOvershootWithSixContacts)
+{
+  // the ring above with tdamp body: the spinning grain's six contacts give it
+  // n = 6 (counted at the setup), its frozen ring partners have no mobility:
+  // 1/m_t = 6 (7/2)/m, and the six dashpots together remove
+  // 15/21 (1 - exp(-gt dt/m_t)) < 1 of its spin per step: no overshoot.  The
+  // torque (dashpot and tangential springs) changes sign at most once, as
+  // the springs relax, and dies out; the default flips sign every step
+  const int nsteps = 16;
+  auto tb = spin_in_ring("gran/fazekas/history tdamp body", nsteps);
+  int flips = 0;
+  for (int k = 1; k < nsteps; k++)
+    if (tb[k] * tb[k - 1] < 0.0) flips++;
+  EXPECT_LE(flips, 1);
+  const double delta = 1e-6, cap = 6.0 * (R - 0.5 * delta) * 0.5 * KN * std::pow(delta, 1.5);
+  EXPECT_GT(std::abs(tb[0]), 1e-3 * cap);
+  EXPECT_LT(std::abs(tb[nsteps - 1]), 1e-2 * std::abs(tb[0]));
+  auto t1 = spin_in_ring("gran/fazekas/history", nsteps);
+  for (int k = nsteps - 8; k < nsteps; k++) EXPECT_LT(t1[k] * t1[k - 1], 0.0) << k;
 }
 
 TEST(ContactPhysics, SingleForComputePairLocal)
