@@ -19,6 +19,7 @@ runs, writes its JSON and PNG and returns its rows of the summary table."""
 import importlib, os, sys, time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchlib import BENCH, LMP, RESULTS, ROOT, arguments, stamp  # noqa: E402
+import triaxial_scene as ts  # noqa: E402
 for _d in ("contact", "membrane", "platen", "accuracy", "stability", "skip", "scaling"):
     sys.path.insert(0, os.path.join(BENCH, _d))
 
@@ -51,8 +52,8 @@ def main():
     ap.add_argument("--fresh", action="store_true", help="rerun the triaxial compressions stored in bench/build")
     ap.add_argument("--jobs", type=int, default=1,
                     help="accuracy: run this many compressions at a time (each on one core)")
-    ap.add_argument("--tshare", type=float, default=1,
-                    help="accuracy, stability: the stable dashpot's runs with tshare N (pair_style "
+    ap.add_argument("--tshare", type=lambda x: x if x == "body" else float(x), default=1,
+                    help="accuracy, stability: the stable dashpot's runs with tshare N or body (pair_style "
                     "gran/fazekas/history; stability: the hard scenes only); results in *_tshare<N>.json")
     ap.add_argument("--mnode", type=float, default=1,
                     help="accuracy: the sweep's membrane nodes this many times heavier (in.compress -var "
@@ -69,7 +70,7 @@ def main():
     cfg.update(jobs=a.jobs, acc_tshare=a.tshare, stab_tshare=a.tshare, paper_prep=a.paper_prep,
                mem_paper_prep=None if a.quick else a.paper_prep,   # the relaxed membrane: the full set only
                acc_mnode=a.mnode,
-               tsfx=("_tshare%g" % a.tshare if a.tshare != 1 else "")    # of the accuracy and stability files
+               tsfx=("_tshare%s" % ts.tshare_str(a.tshare) if a.tshare != 1 else "")    # of the accuracy and stability files
                + ("_mnode%g" % a.mnode if a.mnode != 1 else "") + ("_dts" if a.dts else ""))
     if a.dts:
         cfg["acc_dts"] = [float(x) for x in a.dts.split(",")]
@@ -78,7 +79,7 @@ def main():
                  lammps_built=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(lmp)))
                  if os.path.exists(LMP) else None,
                  run_all_command="/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
-                 ("" if a.only == ALL else " --only " + a.only) + (" --tshare %g" % a.tshare if a.tshare != 1 else "") +
+                 ("" if a.only == ALL else " --only " + a.only) + (" --tshare %s" % ts.tshare_str(a.tshare) if a.tshare != 1 else "") +
                  (" --mnode %g" % a.mnode if a.mnode != 1 else "") + (" --dts " + a.dts if a.dts else ""),
                  date=time.strftime("%Y-%m-%d %H:%M:%S"),
                  note="machine shared with other jobs; ratios measured within one run (interleaved)")

@@ -55,10 +55,16 @@ def prepared(scale="demo", seed=20051, np=1, log=print):
 
 def with_tshare(tag, v, tshare):
     """the tag and -var options of a compression with the stable dashpot's
-    tshare N (stored under ts<N>.<tag>); N = 1: tag and v as they are"""
+    tshare N (stored under ts<N>.<tag>; N may be "body", tdamp body);
+    N = 1: tag and v as they are"""
     if tshare == 1:
         return tag, v
-    return "ts%g.%s" % (tshare, tag), dict(v, tshare=tshare)
+    return "ts%s.%s" % (tshare_str(tshare), tag), dict(v, tshare=tshare)
+
+
+def tshare_str(tshare):
+    """tshare as in.tshare takes it and file names carry it: 3 (not 3.0), body"""
+    return "%g" % tshare if isinstance(tshare, (int, float)) else str(tshare)
 
 
 def compress(prep, name, np=1, nthreads=1, extra=None, reuse=True, **v):

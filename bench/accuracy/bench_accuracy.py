@@ -265,9 +265,9 @@ def plot(res, path):
                              (axs[1], "post_peak_D", "after the peak: RMS (r - ensemble mean)", res["ensemble_post_peak_spread_D"])):
         for m, mk in (("stable", "o"), ("literal", "s")):
             pts = [e for e in res["sweep"][m] if e["ok"] and key in e]
-            ts = res.get("tshare_stable", 1)
+            tsh = res.get("tshare_stable", 1)
             ax.plot([e["cpu_s"] for e in pts], [max(e[key], 1e-6) for e in pts], mk + "-",
-                    label="tdamp " + m + (" tshare %g" % ts if m == "stable" and ts != 1 else ""))
+                    label="tdamp " + m + (" tshare %s" % ts.tshare_str(tsh) if m == "stable" and tsh != 1 else ""))
             for e in pts:
                 ax.annotate("%g" % (e["dt"] * 1e6), (e["cpu_s"], max(e[key], 1e-6)), fontsize=7,
                             xytext=(3, 3), textcoords="offset points")
@@ -284,7 +284,7 @@ def plot(res, path):
         ax.legend(fontsize=7)
     fig.suptitle("run (c), %s to strain %g; peak at %.4f; reference dt %g s%s" % (
         res["prepared_sample"].split("/")[-1], res["strain_max"], res["eps_peak"], res["dt_ref"],
-        ", the reference and ensemble with tshare %g" % res["tshare_stable"] if res.get("tshare_stable", 1) != 1 else ""),
+        ", the reference and ensemble with tshare %s" % ts.tshare_str(res["tshare_stable"]) if res.get("tshare_stable", 1) != 1 else ""),
         fontsize=9)
     save(fig, path)
 
@@ -295,7 +295,7 @@ def plot_curves(res, prep, path):
     for e in res["ensemble"]:
         c = np.loadtxt(os.path.join(prep, "curve." + "acc." + e["tag"]))
         ax.plot(c[:, 1], c[:, 3], color="grey", lw=0.7)
-    tsh = " tshare %g" % res["tshare_stable"] if res.get("tshare_stable", 1) != 1 else ""
+    tsh = " tshare %s" % ts.tshare_str(res["tshare_stable"]) if res.get("tshare_stable", 1) != 1 else ""
     for m, col in (("stable", "C0"), ("literal", "C1")):
         for e in res["sweep"][m]:
             if e["ok"] and e["dt"] in (1e-6, 2e-6, 4e-6):

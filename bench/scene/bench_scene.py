@@ -23,8 +23,8 @@ largest_dt_passing is taken from the accuracy benchmark's files.
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
 its symbols' shares of the samples ("where a node's time goes").
 --pair (instead of all that; with --dt 1e-6 --np 1 for issue 20's measure):
-G's grains with the pair style's default, with tshare 3 and with LAMMPS's
-gran/hertz/history, interleaved: bench/results/scene_pair.json.  Writes
+G's grains with the pair style's default, with tshare 3, with tdamp body
+and with LAMMPS's gran/hertz/history, interleaved: bench/results/scene_pair.json.  Writes
 bench/results/scene.json (commit, CPU model, commands); the key of issue
 20 that nothing measures yet is null with the reason."""
 import gzip, json, os, shutil, subprocess, sys
@@ -93,12 +93,13 @@ def perf_profile(a, prep, lmp, nseg):
 
 def largest_dt_passing():
     """the accuracy benchmark's largest dt that passes its three criteria with
-    every smaller dt of its sweep (bench/results/accuracy_tshare3*_dts.json,
-    run_all.py --only accuracy --tshare 3 --dts ... [--mnode F]), per setting;
+    every smaller dt of its sweep (bench/results/accuracy_tshare{3,body}*_dts.json,
+    run_all.py --only accuracy --tshare 3|body --dts ... [--mnode F]), per setting;
     None where those files are not there"""
     out = {}
     for tag, name in (("tshare3", "accuracy_tshare3_dts.json"), ("tshare3_mnode1.5", "accuracy_tshare3_mnode1.5_dts.json"),
-                      ("tshare3_mnode2", "accuracy_tshare3_mnode2_dts.json")):
+                      ("tshare3_mnode2", "accuracy_tshare3_mnode2_dts.json"),
+                      ("body", "accuracy_tsharebody_dts.json")):
         path = os.path.join(RESULTS, name)
         if os.path.exists(path):
             with open(path) as f:
@@ -139,7 +140,8 @@ def pair_vs_hertz(a, prep, head):
     default (no keywords), with tshare 3 and with LAMMPS's gran/hertz/history,
     interleaved; the ratios of the Pair section and of the loop per step to
     gran/hertz/history's, per repetition (results/scene_pair.json)"""
-    variants = {"default": {"tshare": 1}, "tshare3": {"tshare": 3}, "hertz": {"tshare": 1, "hertz": "yes"}}
+    variants = {"default": {"tshare": 1}, "tshare3": {"tshare": 3}, "body": {"tshare": "body"},
+                "hertz": {"tshare": 1, "hertz": "yes"}}
     nwarm, nsteps = 1000, 3000
 
     def one(v, rep):
@@ -153,14 +155,15 @@ def pair_vs_hertz(a, prep, head):
                                "sample": "examples/triaxial/reference-paper/state/prep.restart.gz"},
                commands=cmds, variants={"default": "pair_style gran/fazekas/history (no keywords: tdamp stable, "
                                         "tshare 1)", "tshare3": "pair_style gran/fazekas/history tshare 3",
+                                        "body": "pair_style gran/fazekas/history tdamp body",
                                         "hertz": "pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1"})
-    for v in ("default", "tshare3"):
+    for v in ("default", "tshare3", "body"):
         res["%s_vs_hertz_pair" % v] = stats([r["sections"]["Pair"] / h["sections"]["Pair"]
                                              for r, h in zip(runs[v], runs["hertz"])])
         res["%s_vs_hertz_loop" % v] = stats([r["loop"] / h["loop"] for r, h in zip(runs[v], runs["hertz"])])
     res["pair_per_step_s"] = {v: stats([r["sections"]["Pair"] / r["steps"] for r in runs[v]]) for v in variants}
     path = write_json("scene_pair.json", res)
-    for v in ("default", "tshare3"):
+    for v in ("default", "tshare3", "body"):
         print("%-8s / gran/hertz/history: Pair %s, loop %s" % (
             v, fmt(res["%s_vs_hertz_pair" % v], "%.3f"), fmt(res["%s_vs_hertz_loop" % v], "%.3f")))
     print("wrote", path)
@@ -172,7 +175,7 @@ def main():
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--run", default="a", choices=["a", "c"])
     ap.add_argument("--dt", type=float, default=3e-6)
-    ap.add_argument("--tshare", type=int, default=3)
+    ap.add_argument("--tshare", type=lambda x: x if x == "body" else int(x), default=3)
     ap.add_argument("--segments", type=int, default=2)
     ap.add_argument("--perf", action="store_true")
     ap.add_argument("--pair", action="store_true",

@@ -168,7 +168,7 @@ def run(cfg, log=print):
         log("  contact kinds (in.contact_dt) ...")
         res["contacts"] = contact_sweep(log)
     else:   # the two-body contact sweep does not depend on a packing's N
-        log("  tshare %g: hard scenes only" % res["tshare"])
+        log("  tshare %s: hard scenes only" % ts.tshare_str(res["tshare"]))
         res["contacts"] = {}
     log("  hard scenes (in.compress, guard on, to strain %g) ..." % cfg["stab_strain"])
     res["hard_scenes"] = hard_scenes(cfg, cfg["stab_dts"], log)

@@ -280,7 +280,7 @@ class Scene(unittest.TestCase):
         # Pair 1.2 s per run of hertz, default 1.5 / 1.2 / 1.8 against 1.2 / 1.0 / 1.5
         pair = {("hertz", 0): 1.2, ("hertz", 1): 1.0, ("hertz", 2): 1.5, ("default", 0): 1.5,
                 ("default", 1): 1.2, ("default", 2): 1.8, ("tshare3", 0): 1.2, ("tshare3", 1): 0.9,
-                ("tshare3", 2): 1.5}
+                ("tshare3", 2): 1.5, ("body", 0): 1.1, ("body", 1): 0.9, ("body", 2): 1.2}
         seen = []
 
         def fake_run(cmd, **kw):
@@ -302,12 +302,14 @@ class Scene(unittest.TestCase):
                     mock.patch.object(bench_scene, "write_json", lambda name, res: written.update({name: res})), \
                     mock.patch("builtins.print"):
                 bench_scene.pair_vs_hertz(a, d, {})
-        # 3 variants x 3 repetitions, interleaved; hertz runs with -var hertz yes only
-        self.assertEqual(len(seen), 9)
+        # 4 variants x 3 repetitions, interleaved; hertz runs with -var hertz yes only
+        self.assertEqual(len(seen), 12)
+        self.assertEqual(sum("tshare body" in " ".join(c) for c in seen), 3)
         self.assertEqual(sum("hertz" in c for c in seen), 3)
         r = written["scene_pair.json"]
         self.assertEqual([round(x, 5) for x in r["default_vs_hertz_pair"]["values"]], [1.25, 1.2, 1.2])
         self.assertAlmostEqual(r["tshare3_vs_hertz_pair"]["median"], 1.0)
+        self.assertEqual([round(x, 5) for x in r["body_vs_hertz_pair"]["values"]], [round(1.1 / 1.2, 5), 0.9, 0.8])
         self.assertAlmostEqual(r["default_vs_hertz_loop"]["median"], 1.2)   # loop = 2 Pair here
         self.assertEqual(r["settings"]["steps_timed"], 3000)
 
