@@ -178,6 +178,9 @@ def main():
     ap.add_argument("--tshare", type=lambda x: x if x == "body" else int(x), default=3)
     ap.add_argument("--segments", type=int, default=2)
     ap.add_argument("--perf", action="store_true")
+    ap.add_argument("--new", default=None,
+                    help="one more in.run variant S_new with these variables instead (e.g. "
+                    "tshare=body,dt=5e-6,mnode_scale=2): its time for the same strain window against S's")
     ap.add_argument("--pair", action="store_true",
                     help="instead: the pair style's cost against gran/hertz/history on the grains (pair_vs_hertz)")
     a = ap.parse_args()
@@ -193,11 +196,15 @@ def main():
         if v == "G":
             return launch(name, GRAINS, {"prep": prep, "scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare,
                                          "nwarm": nseg, "nsteps": nseg * a.segments}, a.np, a.lmp)
-        return launch(name, "in.run", run_vars(a, os.path.join(BASE, name), nseg, "no" if v == "S_noguard" else "yes"),
+        var = run_vars(a, os.path.join(BASE, name), nseg, "no" if v == "S_noguard" else "yes")
+        if v == "S_new":
+            var.update(new)
+        return launch(name, "in.run", var,
                       a.np, a.lmp, omp=a.np if v == "S_omp" else None,
                       links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")])
 
-    variants = ["S", "G", "S_noguard", "S_omp"]
+    new = dict(kv.split("=", 1) for kv in a.new.split(",")) if a.new else {}
+    variants = ["S", "G", "S_noguard", "S_omp"] + (["S_new"] if new else [])
     runs, cmds = repeat(variants, a.reps, one)
     per_step = {v: [r["loop"] / r["steps"] for r in runs[v]] for v in variants}
     grains = runs["G"][0]["atoms"]
@@ -227,6 +234,12 @@ def main():
                       "per setting on 2 cores: not run; the only passing setting with a larger step, "
                       "mnode_scale 2 at 4e-6 s, takes 0.75 of the steps"},
         targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
+    if new:
+        # the same strain window (in.run's segments) with fewer, larger steps
+        res["variants"]["S_new"] = "in.run with " + " ".join("-var %s %s" % kv for kv in new.items())
+        res["settings"]["new"] = new
+        res["new_vs_S_same_strain_speedup"] = stats([s["loop"] / n["loop"] for s, n in zip(runs["S"], runs["S_new"])])
+        res["new_steps_timed"] = runs["S_new"][0]["steps"]
     if a.perf:
         res["perf_1rank_S"] = perf_profile(a, prep, a.lmp, nseg)
     path = write_json("scene.json", res)
@@ -237,6 +250,9 @@ def main():
         fmt(res["scene_vs_grains_cylinder"], "%.3f"), fmt(res["node_vs_grain_cost"], "%.3f"),
         100 * res["guard_share_of_scene"]["median"]))
     print("1 rank x %d threads / %d ranks: %s" % (a.np, a.np, fmt(res["threads_vs_ranks"], "%.3f")))
+    if new:
+        print("S / S_new for the same strain (%d against %d steps): %s" % (
+            runs["S"][0]["steps"], res["new_steps_timed"], fmt(res["new_vs_S_same_strain_speedup"], "%.3f")))
     print("wrote", path)
 
 

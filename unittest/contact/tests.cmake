@@ -17,6 +17,8 @@ membrane_add_yaml_test(granular-pair-gran_fazekas_history.yaml test_pair_style C
 membrane_add_yaml_test(granular-pair-gran_fazekas_history_literal.yaml test_pair_style CASES plain omp extract)
 # the stable dashpot with the inertia shared by 3 contacts (tshare 3)
 membrane_add_yaml_test(granular-pair-gran_fazekas_history_tshare.yaml test_pair_style CASES plain omp extract)
+# tdamp body: the dashpot of each body's own contacts (fix MEMBRANE_CONTACTS)
+membrane_add_yaml_test(granular-pair-gran_fazekas_history_body.yaml test_pair_style CASES plain omp extract)
 # pair granular has no /omp variant
 membrane_add_yaml_test(granular-pair-granular_fazekas.yaml test_pair_style CASES plain extract)
 # the example runs as shipped (serial and 2 ranks) and gives the model sheet's
