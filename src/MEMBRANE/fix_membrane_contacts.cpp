@@ -17,8 +17,8 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "memory.h"
 #include "membrane_contact.h"
+#include "memory.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -72,8 +72,8 @@ FixMembraneContacts *FixMembraneContacts::find(LAMMPS *lmp)
 FixMembraneContacts *FixMembraneContacts::use(LAMMPS *lmp)
 {
   auto *fix = find(lmp);
-  if (!fix) fix = dynamic_cast<FixMembraneContacts *>(lmp->modify->add_fix(
-                std::string(ID) + " all " + ID));
+  if (!fix)
+    fix = dynamic_cast<FixMembraneContacts *>(lmp->modify->add_fix(std::string(ID) + " all " + ID));
   if (!fix) lmp->error->all(FLERR, "Could not create fix {}", ID);
   return fix;
 }

@@ -165,8 +165,7 @@ void GranSubModTangentialFazekasShared::coeffs_to_local()
 
 /* ---------------------------------------------------------------------- */
 
-GranSubModTangentialFazekasBody::GranSubModTangentialFazekasBody(GranularModel *gm,
-                                                                 LAMMPS *lmp) :
+GranSubModTangentialFazekasBody::GranSubModTangentialFazekasBody(GranularModel *gm, LAMMPS *lmp) :
     GranSubModTangentialFazekas(gm, lmp), contacts(nullptr), dt_last(0.0), dt_step(-1)
 {
   damping_mode = MembraneContact::BODY;

@@ -49,8 +49,9 @@ static const char cite_membrane[] =
 /* ---------------------------------------------------------------------- */
 
 PairGranFazekasHistory::PairGranFazekasHistory(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::STABLE), contacts(nullptr), dt_last(0.0), dt_renew(0), tshare(1.0),
-    dissipation_flag(0), dissipated(0.0), dissipated_total(0.0)
+    PairGranHookeHistory(lmp), params(nullptr), tdamp(MembraneContact::BODY), contacts(nullptr),
+    dt_last(0.0), dt_renew(0), tshare(1.0), dissipation_flag(0), dissipated(0.0),
+    dissipated_total(0.0)
 {
   size_history = MembraneContact::NHISTORY;
   single_extra = 6;
@@ -131,14 +132,16 @@ void PairGranFazekasHistory::compute(int eflag, int vflag)
   update_rigid_masses();
   note_dt();
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  dissipated +=
-      compute_loop_energy(0, list->inum, atom->f, atom->torque,
-                          [&](int i, int j, const double *fij, const double *del, double evdwl) {
-                            if (evflag)
-                              ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1],
-                                           fij[2], del[0], del[1], del[2]);
-                          },
-                          [acc = contacts_acc()](int k) { ++acc[k]; });
+  dissipated += compute_loop_energy(
+      0, list->inum, atom->f, atom->torque,
+      [&](int i, int j, const double *fij, const double *del, double evdwl) {
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij[0], fij[1], fij[2], del[0],
+                       del[1], del[2]);
+      },
+      [acc = contacts_acc()](int k) {
+        ++acc[k];
+      });
   sum_dissipated();
 }
 
@@ -173,15 +176,17 @@ void PairGranFazekasHistory::sum_dissipated()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/fazekas/history [tdamp stable|literal|body] [tshare N] [dissipation yes|no]
+   pair_style gran/fazekas/history [tdamp body|stable|literal] [tshare N] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairGranFazekasHistory::settings(int narg, char **arg)
 {
-  tdamp = MembraneContact::STABLE;
+  // the default: each body's own contacts share its inertia (tdamp body);
+  // tshare N alone means tdamp stable with N
+  tdamp = MembraneContact::BODY;
   tshare = 1.0;
   dissipation_flag = 0;
-  int share_given = 0;
+  int share_given = 0, tdamp_given = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "tshare") == 0) {
@@ -216,10 +221,12 @@ void PairGranFazekasHistory::settings(int narg, char **arg)
                    "Pair style gran/fazekas/history: unknown tdamp value {} (stable, literal or "
                    "body)",
                    arg[iarg + 1]);
+      tdamp_given = 1;
       iarg += 2;
     } else
       error->all(FLERR, "Pair style gran/fazekas/history: unknown keyword {}", arg[iarg]);
   }
+  if (share_given && !tdamp_given) tdamp = MembraneContact::STABLE;
   if (share_given && tdamp != MembraneContact::STABLE)
     error->all(FLERR, "Pair style gran/fazekas/history: tshare needs tdamp stable");
 }

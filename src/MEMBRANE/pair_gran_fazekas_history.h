@@ -44,15 +44,15 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
   void *extract(const char *, int &) override;
 
  protected:
-  MembraneContact::Coeffs **params;    // per type pair
-  int tdamp;                           // MembraneContact::STABLE, LITERAL or BODY
+  MembraneContact::Coeffs **params;       // per type pair
+  int tdamp;                              // MembraneContact::STABLE, LITERAL or BODY
   class FixMembraneContacts *contacts;    // the bodies' contact counts (BODY)
   double dt_last;                         // dt of the last compute()
   int dt_renew;                           // 1: dt changed since the last compute()
-  double tshare;                       // inertia shared by N contacts (STABLE)
-  int dissipation_flag;                // 1: tally the dissipated energy
-  double dissipated;                   // energy dissipated by this rank's contacts
-  double dissipated_total;             // the sum over all ranks (pvector[0] on rank 0)
+  double tshare;                          // inertia shared by N contacts (STABLE)
+  int dissipation_flag;                   // 1: tally the dissipated energy
+  double dissipated;                      // energy dissipated by this rank's contacts
+  double dissipated_total;                // the sum over all ranks (pvector[0] on rank 0)
 
   void sum_dissipated();
 
@@ -165,8 +165,8 @@ class PairGranFazekasHistory : public PairGranHookeHistory {
         const MembraneContact::Coeffs &c = ci[type[j]];
         double gteff;
         if (wbody) {
-          gteff = MembraneContact::contact_damping_body(c.gt, dtl, renew, history,
-                                                        wbody[i] + wbody[j]);
+          gteff =
+              MembraneContact::contact_damping_body(c.gt, dtl, renew, history, wbody[i] + wbody[j]);
           count(i);
           if (NEWTON || j < nlocal) count(j);
         } else {

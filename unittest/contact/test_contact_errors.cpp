@@ -2,6 +2,9 @@
 // command and the problem.
 #include "membrane_testing.h"
 
+#include "force.h"
+#include "pair.h"
+
 #include "exceptions.h"
 
 #include <gtest/gtest.h>
@@ -83,10 +86,19 @@ TEST(ContactErrors, BodyDashpot)
                         "0.5\nfix w all wall/gran granular fazekas 1e6 1 damping fazekas "
                         "tangential fazekas/body 1e4 1 0.5 xplane 0.0046 NULL\n",
                "run 0", "tangential model fazekas/body: this wall does not pass its atom");
-  expect_error(grains + "pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 "
+  expect_error(grains + "pair_style gran/fazekas/history tdamp stable\npair_coeff * * 1e6 1 1e4 1 "
                         "0.5\nfix w all wall/gran granular fazekas 1e6 1 damping fazekas "
                         "tangential fazekas/body 1e4 1 0.5 xplane 0.0046 NULL\n",
                "run 0", "tangential model fazekas/body: no contact counts");
+  // tshare alone is tdamp stable with N; with tdamp body it is refused (above)
+  {
+    Lmp l(MPI_COMM_SELF);
+    l.cmd(std::string(BASE) + "pair_style gran/fazekas/history tshare 3");
+    int dim = 0;
+    EXPECT_EQ(*static_cast<int *>(l.lmp->force->pair->extract("tdamp", dim)), 1);
+    l.cmd("pair_style gran/fazekas/history");
+    EXPECT_EQ(*static_cast<int *>(l.lmp->force->pair->extract("tdamp", dim)), 2);
+  }
 }
 
 TEST(ContactErrors, Initialisation)

@@ -193,8 +193,8 @@ TEST_P(Invariance, RestartEqualsContinuousRun)
 INSTANTIATE_TEST_SUITE_P(Styles, Invariance,
                          ::testing::Values("gran/fazekas/history", "gran/fazekas/history/omp",
                                            "granular", "gran/fazekas/history tshare 3",
-                                           "gran/fazekas/history tdamp body",
-                                           "gran/fazekas/history/omp tdamp body",
+                                           "gran/fazekas/history tdamp stable",
+                                           "gran/fazekas/history/omp tdamp stable",
                                            "granular body"),
                          [](const ::testing::TestParamInfo<std::string> &info) {
                            std::string n = info.param;
@@ -287,6 +287,8 @@ double tangential_energy(Lmp &l, double kn)
 // the file (NEIGH_HISTORY_HH<writer's number>): the tangential springs'
 // energy 1/2 kt |xi|^2 (positions and the stored xi only, no velocities,
 // whose ghost copies are half a step old at the end of a run) comes back.
+// tdamp stable: its contacts chatter and keep their springs loaded (tdamp
+// body's damp the block's spin within a few steps and leave them nearly empty)
 TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
 {
   const std::string file =
@@ -295,10 +297,10 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
                               "compute ov all reduce sum c_pl inputs local\n"
                               "thermo_style custom step pe c_ov";
   Lmp l(MPI_COMM_WORLD);
-  setup(l, "gran/fazekas/history", "on", "* * *");
+  setup(l, "gran/fazekas/history tdamp stable", "on", "* * *");
   // another instance (the same style name again would only re-read the settings)
   l.cmd("pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1\npair_coeff * *");
-  l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");
+  l.cmd("pair_style gran/fazekas/history tdamp stable\npair_coeff * * 1e6 1 1e4 1 0.5");
   l.cmd(outputs);
   l.cmd("run 30 post no");    // the block expands: its contacts open after about 80 steps
   const double pe = l.var("pe"), et = tangential_energy(l, 1e6);
@@ -327,7 +329,7 @@ TEST(PairHistory, RestartAfterClearKeepsTheContactHistory)
     if (k % 2 == 0)
       l.cmd("pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1\npair_coeff * *");
     else
-      l.cmd("pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5");
+      l.cmd("pair_style gran/fazekas/history tdamp stable\npair_coeff * * 1e6 1 1e4 1 0.5");
     l.cmd("run 1 post no");
     ASSERT_NE(l.lmp->force->pair->list, nullptr) << "pair style defined again, " << k + 1;
   }

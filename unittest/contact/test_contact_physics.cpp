@@ -63,10 +63,11 @@ std::string coeff_line(const std::string &types, const std::string &coeffs,
 
 std::string law_pair(const std::string &coeffs, const std::string &style)
 {
-  std::string ps = style == "pair" ? "gran/fazekas/history"
+  // pair_body: the pair style's default (no keywords)
+  std::string ps = style == "pair" ? "gran/fazekas/history tdamp stable"
       : style == "pair_literal"    ? "gran/fazekas/history tdamp literal"
       : style == "pair_shared"     ? "gran/fazekas/history tshare 3"
-      : style == "pair_body"       ? "gran/fazekas/history tdamp body"
+      : style == "pair_body"       ? "gran/fazekas/history"
                                    : "granular";
   return "pair_style " + ps + "\n" + coeff_line("* *", coeffs, style);
 }
@@ -475,7 +476,7 @@ TEST(ContactPhysics, SharedInertiaStopsTheDashpotsOvershooting)
   // -2.1 times itself per step: the torque flips sign and grows every step
   // until the six contacts slide, then flips at the Coulomb cap for ever
   const int nsteps = 16;
-  auto t1 = spin_in_ring("gran/fazekas/history", nsteps);
+  auto t1 = spin_in_ring("gran/fazekas/history tdamp stable", nsteps);
   const double delta = 1e-6, cap = 6.0 * (R - 0.5 * delta) * 0.5 * KN * std::pow(delta, 1.5);
   for (int k = nsteps - 8; k < nsteps; k++) {
     EXPECT_NEAR(std::abs(t1[k]), cap, 1e-6 * cap) << k;
@@ -498,7 +499,7 @@ TEST(ContactPhysics, BodyDashpotDoesNotOvershootWithSixContacts)
   // torque (dashpot and tangential springs) changes sign at most once, as
   // the springs relax, and dies out; the default flips sign every step
   const int nsteps = 16;
-  auto tb = spin_in_ring("gran/fazekas/history tdamp body", nsteps);
+  auto tb = spin_in_ring("gran/fazekas/history", nsteps);    // the default
   int flips = 0;
   for (int k = 1; k < nsteps; k++)
     if (tb[k] * tb[k - 1] < 0.0) flips++;
@@ -506,7 +507,7 @@ TEST(ContactPhysics, BodyDashpotDoesNotOvershootWithSixContacts)
   const double delta = 1e-6, cap = 6.0 * (R - 0.5 * delta) * 0.5 * KN * std::pow(delta, 1.5);
   EXPECT_GT(std::abs(tb[0]), 1e-3 * cap);
   EXPECT_LT(std::abs(tb[nsteps - 1]), 1e-2 * std::abs(tb[0]));
-  auto t1 = spin_in_ring("gran/fazekas/history", nsteps);
+  auto t1 = spin_in_ring("gran/fazekas/history tdamp stable", nsteps);
   for (int k = nsteps - 8; k < nsteps; k++) EXPECT_LT(t1[k] * t1[k - 1], 0.0) << k;
 }
 

@@ -10,7 +10,7 @@ prerequisites: ! |
 pre_commands: ! ""
 post_commands: ! ""
 input_file: in.membrane-granular
-pair_style: gran/fazekas/history
+pair_style: gran/fazekas/history tdamp stable
 pair_coeff: ! |
   1 1 1e6 1 1e4 1 0.5
   1 2 1e6 2 1e4 1 0.3
