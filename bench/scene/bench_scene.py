@@ -93,18 +93,21 @@ def perf_profile(a, prep, lmp, nseg):
 
 def largest_dt_passing():
     """the accuracy benchmark's largest dt that passes its three criteria with
-    every smaller dt of its sweep (bench/results/accuracy_tshare{3,body}*_dts.json,
+    every smaller dt of its sweep (dt_all_three: at that dt, whatever the
+    smaller ones did) (bench/results/accuracy_tshare{3,body}*_dts.json,
     run_all.py --only accuracy --tshare 3|body --dts ... [--mnode F]), per setting;
     None where those files are not there"""
     out = {}
     for tag, name in (("tshare3", "accuracy_tshare3_dts.json"), ("tshare3_mnode1.5", "accuracy_tshare3_mnode1.5_dts.json"),
                       ("tshare3_mnode2", "accuracy_tshare3_mnode2_dts.json"),
-                      ("body", "accuracy_tsharebody_dts.json")):
+                      ("body", "accuracy_tsharebody_dts.json"), ("body_mnode1.5", "accuracy_tsharebody_mnode1.5_dts.json"),
+                      ("body_mnode2", "accuracy_tsharebody_mnode2_dts.json")):
         path = os.path.join(RESULTS, name)
         if os.path.exists(path):
             with open(path) as f:
                 r = json.load(f)
-            out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"), "source": "bench/results/" + name,
+            out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"),
+                        "dt_all_three": r.get("largest_dt_both_stable"), "source": "bench/results/" + name,
                         "sweep": [e["dt"] for e in r["sweep"]["stable"]]}
     return out or None
 
@@ -231,8 +234,8 @@ def main():
         largest_dt_passing=largest_dt_passing(),
         run_a_speedup_vs_tshare3_dt3e6=None,
         not_measured={"run_a_speedup_vs_tshare3_dt3e6": "run (a) to 25 % at the paper's scale, about 1.5 h "
-                      "per setting on 2 cores: not run; the only passing setting with a larger step, "
-                      "mnode_scale 2 at 4e-6 s, takes 0.75 of the steps"},
+                      "per setting on 2 cores: not run; with --new, new_vs_S_same_strain_speedup is the "
+                      "ratio over in.run's timed segments (the same strain window) instead"},
         targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
     if new:
         # the same strain window (in.run's segments) with fewer, larger steps
