@@ -156,9 +156,10 @@ def pair_vs_hertz(a, prep, head):
     res = dict(head, settings={"dt": a.dt, "ranks": a.np, "run": a.run, "warmup_steps": nwarm, "steps_timed": nsteps,
                                "repetitions": a.reps, "grains": runs["hertz"][0]["atoms"],
                                "sample": "examples/triaxial/reference-paper/state/prep.restart.gz"},
-               commands=cmds, variants={"default": "pair_style gran/fazekas/history (no keywords: tdamp stable, "
-                                        "tshare 1)", "tshare3": "pair_style gran/fazekas/history tshare 3",
-                                        "body": "pair_style gran/fazekas/history tdamp body",
+               commands=cmds, variants={"default": "pair_style gran/fazekas/history tdamp stable, tshare 1 "
+                                        "(the sample's; the default until 2026-12-25)",
+                                        "tshare3": "pair_style gran/fazekas/history tshare 3",
+                                        "body": "pair_style gran/fazekas/history tdamp body (the default since)",
                                         "hertz": "pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1"})
     for v in ("default", "tshare3", "body"):
         res["%s_vs_hertz_pair" % v] = stats([r["sections"]["Pair"] / h["sections"]["Pair"]
