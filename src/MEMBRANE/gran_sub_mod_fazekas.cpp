@@ -171,9 +171,10 @@ GranSubModTangentialFazekasBody::GranSubModTangentialFazekasBody(GranularModel *
   damping_mode = MembraneContact::BODY;
 }
 
-// pair granular's pair_coeff: the counts are kept from here on (fix platen
-// creates them in its constructor's command, a wall cannot: it is being
-// constructed itself)
+// pair granular's pair_coeff (or read_restart): the counts are kept from
+// here on.  Walls are initialised inside their fix's constructor, where no
+// fix may be added: fix platen creates the counts in post_constructor(),
+// fix wall/gran cannot
 void GranSubModTangentialFazekasBody::init()
 {
   if (gm->contact_type == PAIR) contacts = FixMembraneContacts::use(lmp);
