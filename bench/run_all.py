@@ -58,6 +58,9 @@ def main():
     ap.add_argument("--mnode", type=float, default=1,
                     help="accuracy: the sweep's membrane nodes this many times heavier (in.compress -var "
                     "mnode_scale; the reference and ensemble keep the true mass); results in *_mnode<F>.json")
+    ap.add_argument("--sweep-seeds", default=None,
+                    help="accuracy: more realisations of each stable sweep run (comma list of seeds, perturbed as "
+                    "the ensemble's members): the pass rate per dt in the JSON")
     ap.add_argument("--dts", default=None,
                     help="accuracy: only these time steps in the sweep (comma list); results in *_dts.json")
     ap.add_argument("--paper-prep", default=os.path.join(ROOT, "examples", "triaxial", "out-paper"),
@@ -74,13 +77,16 @@ def main():
                + ("_mnode%g" % a.mnode if a.mnode != 1 else "") + ("_dts" if a.dts else ""))
     if a.dts:
         cfg["acc_dts"] = [float(x) for x in a.dts.split(",")]
+    if a.sweep_seeds:
+        cfg["acc_sweep_seeds"] = [int(x) for x in a.sweep_seeds.split(",")]
     lmp = os.path.realpath(LMP)
     meta = stamp(lammps="4Feb2025 (%s -> %s)" % (os.path.relpath(LMP, ROOT), lmp),
                  lammps_built=time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(os.path.getmtime(lmp)))
                  if os.path.exists(LMP) else None,
                  run_all_command="/usr/bin/python3 bench/run_all.py" + (" --quick" if a.quick else "") +
                  ("" if a.only == ALL else " --only " + a.only) + (" --tshare %s" % ts.tshare_str(a.tshare) if a.tshare != 1 else "") +
-                 (" --mnode %g" % a.mnode if a.mnode != 1 else "") + (" --dts " + a.dts if a.dts else ""),
+                 (" --mnode %g" % a.mnode if a.mnode != 1 else "") + (" --dts " + a.dts if a.dts else "") +
+                 (" --sweep-seeds " + a.sweep_seeds if a.sweep_seeds else ""),
                  date=time.strftime("%Y-%m-%d %H:%M:%S"),
                  note="machine shared with other jobs; ratios measured within one run (interleaved)")
     todo = a.only.split(",")

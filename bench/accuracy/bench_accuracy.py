@@ -71,6 +71,14 @@ def plan(cfg):
             else:
                 specs.append(("sweep", "mnode%g.%s.dt%g" % (mn, m, dt), dict(dt=dt, tdamp=m, mnode_scale=mn)))
     specs += [("ens", "ens.p%g.seed%d" % (pert, s), dict(dt=dref, seed=s, pert=pert)) for s in seeds]
+    # acc_sweep_seeds: more realisations of each stable sweep run, perturbed as
+    # the ensemble's members (the criteria's pass rate per dt)
+    for dt in cfg["acc_dts"]:
+        for s in cfg.get("acc_sweep_seeds", []):
+            v = dict(dt=dt, tdamp="stable", seed=s, pert=pert)
+            if mn != 1:
+                v["mnode_scale"] = mn
+            specs.append(("rep", ("mnode%g." % mn if mn != 1 else "") + "stable.dt%g.p%g.seed%d" % (dt, pert, s), v))
     if cfg.get("acc_tiny", True):   # pert 1e-9 m/s
         specs.append(("tiny", "ens.seed1", dict(dt=dref, seed=1)))
     if ptight:
@@ -122,7 +130,7 @@ def run(cfg, log=print, jobs=1):
     if not ref["ok"]:
         raise RuntimeError("the reference run failed: %s" % ref["error"])
     sweep = {m: [] for m in ("stable", "literal")}
-    done = {"ens": [ref], "tiny": [], "tight": [], "skin": []}   # the runs of each role
+    done = {"ens": [ref], "tiny": [], "tight": [], "skin": [], "rep": []}   # the runs of each role
     for role, tag, v in specs[1:]:
         if role == "sweep" and not any(not r["ok"] for r in sweep[v["tdamp"]]):   # up to the first failure
             r = one(tag, v)
@@ -211,6 +219,17 @@ def run(cfg, log=print, jobs=1):
     res["ensemble"] = [entry(r) for r in ens]
     res["sweep"] = {m: [entry(r) for r in sweep[m]] for m in sweep}
     res["skin"] = [entry(r) for r in skins]
+    if done["rep"]:
+        # every realisation of each stable dt (the sweep's and the repeats):
+        # how many pass all three criteria
+        res["sweep_repeats"] = [entry(r) for r in done["rep"]]
+        rate = {}
+        for e in res["sweep"]["stable"] + res["sweep_repeats"]:
+            k = "%g" % e["dt"]
+            n, p = rate.get(k, (0, 0))
+            rate[k] = (n + 1, p + int(bool(e["ok"] and e.get("within_1pct_det") and e.get("within_spread_pre")
+                                           and e.get("within_spread_post"))))
+        res["pass_all_three_of_realisations_stable"] = {k: {"runs": n, "pass": p} for k, (n, p) in rate.items()}
     if tight:
         res["tight_ensemble"] = {"pert_m_s": ptight, "members": [entry(r) for r in tight]}
     if tiny is not None and tiny["ok"]:

@@ -138,6 +138,17 @@ class Plan(unittest.TestCase):
         self.assertEqual([v["skin"] for r, _, v in specs if r == "skin"], cfg["acc_skins"])
         self.assertTrue(all(v["dt"] == 0.25e-6 for r, _, v in specs if r in ("ref", "ens", "tight", "tiny")))
 
+    def test_sweep_repeats_are_perturbed_stable_runs(self):
+        cfg = dict(acc_dt_ref=0.25e-6, acc_ens_seeds=[1], acc_pert=1e-4, acc_dts=[2e-6, 5e-6], acc_skins=[],
+                   acc_skin_dt=2e-6, acc_tiny=False, acc_sweep_seeds=[1, 2], acc_mnode=1.5)
+        specs = bench_accuracy.plan(cfg)
+        reps = [(t, v) for r, t, v in specs if r == "rep"]
+        self.assertEqual(len(reps), 4)
+        self.assertEqual(len({t for _, t, _ in specs}), len(specs))
+        self.assertEqual(sorted((v["dt"], v["seed"]) for _, v in reps), [(2e-6, 1), (2e-6, 2), (5e-6, 1), (5e-6, 2)])
+        self.assertTrue(all(v["tdamp"] == "stable" and v["pert"] == 1e-4 and v["mnode_scale"] == 1.5
+                            for _, v in reps))
+
     def test_full_set_without_the_small_perturbations(self):
         roles = [r for r, _, _ in bench_accuracy.plan(run_all.FULL6)]
         self.assertNotIn("tight", roles)
