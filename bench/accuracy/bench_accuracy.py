@@ -230,6 +230,13 @@ def run(cfg, log=print, jobs=1):
             rate[k] = (n + 1, p + int(bool(e["ok"] and e.get("within_1pct_det") and e.get("within_spread_pre")
                                            and e.get("within_spread_post"))))
         res["pass_all_three_of_realisations_stable"] = {k: {"runs": n, "pass": p} for k, (n, p) in rate.items()}
+        # the largest dt that passes in most of its realisations, as every smaller dt does
+        best = None
+        for k, (n, p) in sorted(rate.items(), key=lambda kv: float(kv[0])):
+            if 2 * p <= n:
+                break
+            best = float(k)
+        res["largest_dt_majority_pass_stable"] = best
     if tight:
         res["tight_ensemble"] = {"pert_m_s": ptight, "members": [entry(r) for r in tight]}
     if tiny is not None and tiny["ok"]:

@@ -94,7 +94,8 @@ def perf_profile(a, prep, lmp, nseg):
 def largest_dt_passing():
     """the accuracy benchmark's largest dt that passes its three criteria with
     every smaller dt of its sweep (dt_all_three: at that dt, whatever the
-    smaller ones did) (bench/results/accuracy_tshare{3,body}*_dts.json,
+    smaller ones did; dt_majority_of_realisations: in most realisations of
+    it and of every smaller dt, with --sweep-seeds) (bench/results/accuracy_tshare{3,body}*_dts.json,
     run_all.py --only accuracy --tshare 3|body --dts ... [--mnode F]), per setting;
     None where those files are not there"""
     out = {}
@@ -107,7 +108,9 @@ def largest_dt_passing():
             with open(path) as f:
                 r = json.load(f)
             out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"),
-                        "dt_all_three": r.get("largest_dt_both_stable"), "source": "bench/results/" + name,
+                        "dt_all_three": r.get("largest_dt_both_stable"),
+                        "dt_majority_of_realisations": r.get("largest_dt_majority_pass_stable"),
+                        "source": "bench/results/" + name,
                         "sweep": [e["dt"] for e in r["sweep"]["stable"]]}
     return out or None
 

@@ -441,17 +441,21 @@ double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double
   const double radsum = radius[i] + radius[j];
   if (rsq >= radsum * radsum) return 0.0;
 
-  // find the history of this pair in i's neighbor list
+  // find the history of this pair in i's neighbor list, from the entry after
+  // the last one found (neighprev): compute pair/local asks for the pairs in
+  // the list's order, so the search usually takes one step
   double xi[MembraneContact::NHISTORY] = {0.0, 0.0, 0.0, 0.0, 0.0};
   const int jnum = list->numneigh[i];
   const int *jlist = list->firstneigh[i];
   const double *allhistory = fix_history->firstvalue[i];
-  for (int jj = 0; jj < jnum; jj++)
-    if ((jlist[jj] & NEIGHMASK) == j) {
+  for (int n = 0; n < jnum; n++) {
+    if (++neighprev >= jnum) neighprev = 0;
+    if ((jlist[neighprev] & NEIGHMASK) == j) {
       for (int k = 0; k < MembraneContact::NHISTORY; k++)
-        xi[k] = allhistory[MembraneContact::NHISTORY * jj + k];
+        xi[k] = allhistory[MembraneContact::NHISTORY * neighprev + k];
       break;
     }
+  }
 
   double **x = atom->x;
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};

@@ -7,9 +7,14 @@
 
 #include "atom.h"
 #include "compute.h"
+#include "fix_neigh_history.h"
 #include "force.h"
+#include "input.h"
+#include "membrane_contact.h"
+#include "neigh_list.h"
 #include "modify.h"
 #include "pair.h"
+#include "update.h"
 
 #include <gtest/gtest.h>
 
@@ -509,6 +514,59 @@ TEST(ContactPhysics, BodyDashpotDoesNotOvershootWithSixContacts)
   EXPECT_LT(std::abs(tb[nsteps - 1]), 1e-2 * std::abs(tb[0]));
   auto t1 = spin_in_ring("gran/fazekas/history tdamp stable", nsteps);
   for (int k = nsteps - 8; k < nsteps; k++) EXPECT_LT(t1[k] * t1[k - 1], 0.0) << k;
+}
+
+TEST(ContactPhysics, SingleFindsEachPairsHistoryInAnyOrder)
+{
+  // single() looks for the pair's history from the entry after the last one
+  // it found: asked for every touching pair of the dense configuration in
+  // reverse list order, it must give each pair the tangential force of that
+  // pair's own stored history (the law evaluated with it here)
+  Lmp l(MPI_COMM_SELF);
+  l.cmd("variable newton_pair index on");
+  l.cmd(std::string("variable input_dir index ") + MEMBRANE_SOURCE_DIR + "/unittest/force-styles");
+  l.lmp->input->file(
+      (std::string(MEMBRANE_SOURCE_DIR) + "/unittest/force-styles/in.membrane-granular").c_str());
+  l.cmd(law_pair("1e6 1 1e4 1 0.5", "pair"));
+  l.cmd(coeff_line("1 2", "1e6 2 1e4 1 0.3", "pair"));
+  l.cmd("fix nve all nve/sphere\nrun 10 post no");
+  auto *pair = l.lmp->force->pair;
+  auto *list = pair->list;
+  auto *atom = l.lmp->atom;
+  auto *hist = dynamic_cast<LAMMPS_NS::FixNeighHistory *>(
+      l.lmp->modify->get_fix_by_style("^NEIGH_HISTORY").front());
+  ASSERT_NE(hist, nullptr);
+  const double dt = l.lmp->update->dt;
+  int checked = 0;
+  for (int ii = list->inum - 1; ii >= 0; ii--) {
+    const int i = list->ilist[ii];
+    for (int jj = list->numneigh[i] - 1; jj >= 0; jj--) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      double **x = atom->x;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double radsum = atom->radius[i] + atom->radius[j];
+      if (rsq >= radsum * radsum) continue;
+      double fforce;
+      pair->single(i, j, atom->type[i], atom->type[j], rsq, 0.0, 1.0, fforce);
+      double h[LAMMPS_NS::MembraneContact::NHISTORY];
+      for (int k = 0; k < LAMMPS_NS::MembraneContact::NHISTORY; k++)
+        h[k] = hist->firstvalue[i][LAMMPS_NS::MembraneContact::NHISTORY * jj + k];
+      // the coefficients set above: * * and 1 2
+      const LAMMPS_NS::MembraneContact::Coeffs c = atom->type[i] != atom->type[j]
+          ? LAMMPS_NS::MembraneContact::Coeffs{1e6, 2, 1e4, 1, 0.3}
+          : LAMMPS_NS::MembraneContact::Coeffs{1e6, 1, 1e4, 1, 0.5};
+      double fij[3], ti[3], tj[3], fn, fs[3];
+      LAMMPS_NS::MembraneContact::pair_contact(c, std::fabs(h[3]), dt, 0, del, rsq, atom->radius[i],
+                                               atom->radius[j], atom->v[i], atom->v[j],
+                                               atom->omega[i], atom->omega[j], h, fij, ti, tj, fn,
+                                               fs);
+      const double ft = std::sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+      EXPECT_NEAR(pair->svector[3], ft, 1e-12 * (ft + fn)) << i << " " << j;
+      checked++;
+    }
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(ContactPhysics, SingleForComputePairLocal)
