@@ -32,7 +32,7 @@ import gzip, json, os, shutil, subprocess, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 from benchlib import (BUILD, RESULTS, ROOT, arguments, fmt, lmp_command, lmp_env, parse_runs, read_vars,  # noqa: E402
-                      repeat, shown, stamp, stats, write_json)
+                      repeat, shown, stamp, stats, write_json, figure, save, stacked)
 
 TRI = os.path.join(ROOT, "examples", "triaxial")
 PREP = os.path.join(TRI, "reference-paper")
@@ -176,6 +176,27 @@ def pair_vs_hertz(a, prep, head):
     print("wrote", path)
 
 
+def plot(res, path):
+    """per step of each variant: the sections stacked (medians), and the
+    median with its range over the repetitions on top"""
+    names = list(res["per_step_s"])
+    parts = {v: {k: 1e3 * res["breakdown_per_step_s"][v][k]["median"] for k in SECTIONS} for v in names}
+    fig, ax = figure(figsize=(7, 4))
+    stacked(ax, names, parts, SECTIONS)
+    med = [1e3 * res["per_step_s"][v]["median"] for v in names]
+    lo = [m - 1e3 * res["per_step_s"][v]["min"] for v, m in zip(names, med)]
+    hi = [1e3 * res["per_step_s"][v]["max"] - m for v, m in zip(names, med)]
+    ax.errorbar(names, med, yerr=[lo, hi], fmt="k_", capsize=3, label="loop: median, range")
+    ax.set_ylabel("ms per step (sections: medians)")
+    st = res["settings"]
+    ax.set_title("paper scale, run %s, %d ranks; S/G %.3f, node/grain %.3f%s" % (
+        st["run"], st["ranks"], res["scene_vs_grains_cylinder"]["median"], res["node_vs_grain_cost"]["median"],
+        ", S/S_new same strain %.3f" % res["new_vs_S_same_strain_speedup"]["median"]
+        if "new_vs_S_same_strain_speedup" in res else ""), fontsize=9)
+    ax.legend(fontsize=8)
+    save(fig, path)
+
+
 def main():
     ap = arguments(__doc__, lmp=True)
     ap.add_argument("--np", type=int, default=2)
@@ -250,6 +271,7 @@ def main():
     if a.perf:
         res["perf_1rank_S"] = perf_profile(a, prep, a.lmp, nseg)
     path = write_json("scene.json", res)
+    plot(res, os.path.join(RESULTS, "scene.png"))
     for v in variants:
         print("%-10s %s ms per step" % (v, fmt({k: 1e3 * x for k, x in res["per_step_s"][v].items()
                                                    if k in ("median", "min", "max")}, "%.3f")))
