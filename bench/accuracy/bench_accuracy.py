@@ -63,22 +63,21 @@ def plan(cfg):
     # acc_mnode F != 1: the sweep's membrane nodes F times heavier (in.compress
     # -var mnode_scale), the reference and the ensemble with their true mass
     mn = cfg.get("acc_mnode", 1)
+
+    def heavier(role, tag, v):    # a sweep run (role, tag, options), its nodes mn times heavier
+        return (role, tag, v) if mn == 1 else (role, "mnode%g.%s" % (mn, tag), dict(v, mnode_scale=mn))
+
     specs = [("ref", "ref.dt%g" % dref, dict(dt=dref))]
     for k, dt in enumerate(cfg["acc_dts"]):
         for m in (("stable", "literal") if k % 2 == 0 else ("literal", "stable")):
-            if mn == 1:
-                specs.append(("sweep", "%s.dt%g" % (m, dt), dict(dt=dt, tdamp=m)))
-            else:
-                specs.append(("sweep", "mnode%g.%s.dt%g" % (mn, m, dt), dict(dt=dt, tdamp=m, mnode_scale=mn)))
+            specs.append(heavier("sweep", "%s.dt%g" % (m, dt), dict(dt=dt, tdamp=m)))
     specs += [("ens", "ens.p%g.seed%d" % (pert, s), dict(dt=dref, seed=s, pert=pert)) for s in seeds]
     # acc_sweep_seeds: more realisations of each stable sweep run, perturbed as
     # the ensemble's members (the criteria's pass rate per dt)
     for dt in cfg["acc_dts"]:
         for s in cfg.get("acc_sweep_seeds", []):
-            v = dict(dt=dt, tdamp="stable", seed=s, pert=pert)
-            if mn != 1:
-                v["mnode_scale"] = mn
-            specs.append(("rep", ("mnode%g." % mn if mn != 1 else "") + "stable.dt%g.p%g.seed%d" % (dt, pert, s), v))
+            specs.append(heavier("rep", "stable.dt%g.p%g.seed%d" % (dt, pert, s),
+                                 dict(dt=dt, tdamp="stable", seed=s, pert=pert)))
     if cfg.get("acc_tiny", True):   # pert 1e-9 m/s
         specs.append(("tiny", "ens.seed1", dict(dt=dref, seed=1)))
     if ptight:

@@ -164,13 +164,14 @@ def pair_vs_hertz(a, prep, head):
                                         "tshare3": "pair_style gran/fazekas/history tshare 3",
                                         "body": "pair_style gran/fazekas/history tdamp body (the default since)",
                                         "hertz": "pair_style gran/hertz/history 6.67e7 NULL 4.7e7 NULL 0.5 1"})
-    for v in ("default", "tshare3", "body"):
+    rivals = [v for v in variants if v != "hertz"]
+    for v in rivals:
         res["%s_vs_hertz_pair" % v] = stats([r["sections"]["Pair"] / h["sections"]["Pair"]
                                              for r, h in zip(runs[v], runs["hertz"])])
         res["%s_vs_hertz_loop" % v] = stats([r["loop"] / h["loop"] for r, h in zip(runs[v], runs["hertz"])])
     res["pair_per_step_s"] = {v: stats([r["sections"]["Pair"] / r["steps"] for r in runs[v]]) for v in variants}
     path = write_json("scene_pair.json", res)
-    for v in ("default", "tshare3", "body"):
+    for v in rivals:
         print("%-8s / gran/hertz/history: Pair %s, loop %s" % (
             v, fmt(res["%s_vs_hertz_pair" % v], "%.3f"), fmt(res["%s_vs_hertz_loop" % v], "%.3f")))
     print("wrote", path)

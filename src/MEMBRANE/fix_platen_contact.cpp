@@ -265,8 +265,9 @@ int FixPlatenContact::modify_param(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    tangential fazekas/body needs the bodies' contact counts: created here
-   (after the constructor, or by fix_modify), not in init(), so that a
-   restart file's counts reach them
+   (after the constructor, or by fix_modify), not in the constructor (no
+   fix may be added while one is being added) nor in init() (Modify::init
+   would not list a fix added while it initialises the others)
 ------------------------------------------------------------------------- */
 
 void FixPlatenContact::post_constructor()

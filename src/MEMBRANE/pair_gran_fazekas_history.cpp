@@ -461,10 +461,10 @@ double PairGranFazekasHistory::single(int i, int j, int itype, int jtype, double
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   double fij[3], tori[3], torj[3], fn, fs[3];
   const MembraneContact::Coeffs &c = params[itype][jtype];
-  // tdamp body: the dashpot of the contact's last evaluation (its cache)
+  // tdamp body: the dashpot of the contact's last 1/m_t (renewed on the
+  // local copy of its history), the current counts' for a new contact
   const double gteff = tdamp == MembraneContact::BODY
-      ? (xi[4] != 0.0 ? fabs(xi[3])
-                      : MembraneContact::body_damping(c.gt, contacts->w[i] + contacts->w[j], dt))
+      ? MembraneContact::contact_damping_body(c.gt, dt, 1, xi, contacts->w[i] + contacts->w[j])
       : MembraneContact::tangential_damping(c.gt, pair_meff(i, j), dt, tdamp, tshare);
   MembraneContact::pair_contact(c, gteff, dt, 0, del, rsq, radius[i], radius[j], atom->v[i],
                                 atom->v[j], atom->omega[i], atom->omega[j], xi, fij, tori, torj, fn,
