@@ -22,12 +22,15 @@ threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster);
 largest_dt_passing is taken from the accuracy benchmark's files.
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
 its symbols' shares of the samples ("where a node's time goes").
+--full --new VARS (instead of all that; [--strain-max 0.25]): run (a) to
+25 % with today's settings (tshare 3, dt 3e-6) and with VARS, one after the
+other: bench/results/scene_run_a.json, whose wall-time ratio is
+run_a_speedup_vs_tshare3_dt3e-6 in scene.json.
 --pair (instead of all that; with --dt 1e-6 --np 1 for issue 20's measure):
 G's grains with the pair style's default, with tshare 3, with tdamp body
 and with LAMMPS's gran/hertz/history, interleaved: bench/results/scene_pair.json.  Writes
-bench/results/scene.json (commit, CPU model, commands); the key of issue
-20 that nothing measures yet is null with the reason."""
-import gzip, json, os, shutil, subprocess, sys
+bench/results/scene.json (commit, CPU model, commands)."""
+import gzip, json, os, shutil, subprocess, sys, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
@@ -64,8 +67,10 @@ def steps_per_segment(h0, dt, run):
 
 def timed(runs):
     """the loop time, steps and breakdown summed over the runs after the
-    first (the warm-up)"""
+    first (the warm-up); None without a run after it"""
     rs = runs[1:]
+    if not rs:
+        return None
     return {"loop": sum(r["loop"] for r in rs), "steps": sum(r["steps"] for r in rs),
             "atoms": rs[-1]["atoms"], "sections": {k: sum(r["sections"].get(k, 0.0) for r in rs) for k in SECTIONS}}
 
@@ -177,6 +182,52 @@ def pair_vs_hertz(a, prep, head):
     print("wrote", path)
 
 
+def full_run_a(a, prep, head):
+    """--full: in.run's run (a) at the paper's scale from the prepared sample
+    to --strain-max with everything it writes (curve, path, dumps, restarts,
+    guard), once with today's settings (tshare 3, dt 3e-6) and once with
+    --new, one after the other on --np ranks; the wall time of each process
+    and LAMMPS's loop time summed over its runs; run_a_speedup = today's wall
+    time / the new one's (results/scene_run_a.json)"""
+    new = dict(kv.split("=", 1) for kv in a.new.split(","))
+    settings = {"today": {"tshare": 3, "dt": 3e-6}, "new": new}
+    res = dict(head, settings={"scale": "paper", "run": "a", "ranks": a.np, "strain_max": a.strain_max,
+                               "sample": "examples/triaxial/reference-paper/state/prep.restart.gz",
+                               "variants": settings}, commands={}, runs={})
+    for v in ("today", "new"):
+        var = {"scale": "paper", "out": os.path.join(BASE, "full_" + v), "run": "a", "strain_max": a.strain_max}
+        var.update(settings[v])
+        t0 = time.time()
+        cmd, _ = launch("full_" + v, "in.run", var, a.np, a.lmp,
+                        links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")])
+        wall = time.time() - t0
+        runs = parse_runs(os.path.join(BASE, "full_" + v, "log"))
+        res["commands"][v] = cmd
+        res["runs"][v] = {"wall_s": wall, "loop_s": sum(r["loop"] for r in runs),
+                          "steps": sum(r["steps"] for r in runs),
+                          "sections_s": {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS}}
+        print("%-6s %s: %.0f s wall, %d steps" % (v, settings[v], wall, res["runs"][v]["steps"]), flush=True)
+    t, n = res["runs"]["today"], res["runs"]["new"]
+    res["run_a_speedup_vs_tshare3_dt3e6"] = t["wall_s"] / n["wall_s"]
+    res["run_a_loop_speedup"] = t["loop_s"] / n["loop_s"]
+    res["per_step_ratio_new_vs_today"] = (n["loop_s"] / n["steps"]) / (t["loop_s"] / t["steps"])
+    path = write_json("scene_run_a.json", res)
+    print("run (a) to %s: today / new wall time %.3f (loop %.3f); wrote %s" % (
+        a.strain_max, res["run_a_speedup_vs_tshare3_dt3e6"], res["run_a_loop_speedup"], path))
+
+
+def run_a_speedup():
+    """the wall-time ratio of --full's run (a) (results/scene_run_a.json),
+    with its settings and source; None where it was not run"""
+    path = os.path.join(RESULTS, "scene_run_a.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        r = json.load(f)
+    return {"ratio": r["run_a_speedup_vs_tshare3_dt3e6"], "wall_s": {v: r["runs"][v]["wall_s"] for v in r["runs"]},
+            "new": r["settings"]["variants"]["new"], "commit": r["commit"], "source": "bench/results/scene_run_a.json"}
+
+
 def plot(res, path):
     """per step of each variant: the sections stacked (medians), and the
     median with its range over the repetitions on top"""
@@ -210,6 +261,9 @@ def main():
     ap.add_argument("--new", default=None,
                     help="one more in.run variant S_new with these variables instead (e.g. "
                     "tshare=body,dt=5e-6,mnode_scale=2): its time for the same strain window against S's")
+    ap.add_argument("--full", action="store_true",
+                    help="instead: run (a) to --strain-max with today's settings and with --new (full_run_a)")
+    ap.add_argument("--strain-max", default="0.25")
     ap.add_argument("--pair", action="store_true",
                     help="instead: the pair style's cost against gran/hertz/history on the grains (pair_vs_hertz)")
     a = ap.parse_args()
@@ -217,6 +271,10 @@ def main():
     prep = prepared(os.path.join(BASE, "prep"))
     if a.pair:
         return pair_vs_hertz(a, prep, head)
+    if a.full:
+        if not a.new:
+            sys.exit("bench_scene: --full needs --new (the new settings)")
+        return full_run_a(a, prep, head)
     pv = read_vars(os.path.join(prep, "prep.vars"))
     nseg = steps_per_segment(float(pv["H0"]), a.dt, a.run)
 
@@ -258,10 +316,7 @@ def main():
         scene_vs_grains_cylinder=stats(ratio), node_vs_grain_cost=stats(node), guard_share_of_scene=stats(guard),
         threads_vs_ranks=stats(threads),
         largest_dt_passing=largest_dt_passing(),
-        run_a_speedup_vs_tshare3_dt3e6=None,
-        not_measured={"run_a_speedup_vs_tshare3_dt3e6": "run (a) to 25 % at the paper's scale, about 1.5 h "
-                      "per setting on 2 cores: not run; with --new, new_vs_S_same_strain_speedup is the "
-                      "ratio over in.run's timed segments (the same strain window) instead"},
+        run_a_speedup_vs_tshare3_dt3e6=run_a_speedup(),
         targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
     if new:
         # the same strain window (in.run's segments) with fewer, larger steps
