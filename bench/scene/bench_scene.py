@@ -188,7 +188,8 @@ def full_run_a(a, prep, head):
     guard), once with today's settings (tshare 3, dt 3e-6) and once with
     --new, one after the other on --np ranks; the wall time of each process
     and LAMMPS's loop time summed over its runs; run_a_speedup = today's wall
-    time / the new one's (results/scene_run_a.json)"""
+    time / the new one's (results/scene_run_a.json); each run's curve summarised
+    (curve_summary) and kept (results/scene_run_a/, gzipped)"""
     new = dict(kv.split("=", 1) for kv in a.new.split(","))
     settings = {"today": {"tshare": 3, "dt": 3e-6}, "new": new}
     res = dict(head, settings={"scale": "paper", "run": "a", "ranks": a.np, "strain_max": a.strain_max,
@@ -205,7 +206,9 @@ def full_run_a(a, prep, head):
         res["commands"][v] = cmd
         res["runs"][v] = {"wall_s": wall, "loop_s": sum(r["loop"] for r in runs),
                           "steps": sum(r["steps"] for r in runs),
-                          "sections_s": {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS}}
+                          "sections_s": {k: sum(r["sections"].get(k, 0.0) for r in runs) for k in SECTIONS},
+                          "curve": curve_summary(os.path.join(BASE, "full_" + v, "curve.run_a.dat"))}
+        save_curve(v)
         print("%-6s %s: %.0f s wall, %d steps" % (v, settings[v], wall, res["runs"][v]["steps"]), flush=True)
     t, n = res["runs"]["today"], res["runs"]["new"]
     res["run_a_speedup_vs_tshare3_dt3e6"] = t["wall_s"] / n["wall_s"]
@@ -214,6 +217,27 @@ def full_run_a(a, prep, head):
     path = write_json("scene_run_a.json", res)
     print("run (a) to %s: today / new wall time %.3f (loop %.3f); wrote %s" % (
         a.strain_max, res["run_a_speedup_vs_tshare3_dt3e6"], res["run_a_loop_speedup"], path))
+
+
+def curve_summary(path):
+    """in.run's curve file: the peak of sigma/sigma0 and its strain, the mean
+    of sigma/sigma0 past 10 % of strain, the last line's strain, ratio and
+    volumetric strain"""
+    rows = [[float(x) for x in line.split()] for line in open(path) if line.strip() and not line.startswith("#")]
+    rows = [r for r in rows if len(r) == 18]
+    peak = max(rows, key=lambda r: r[3])
+    late = [r[3] for r in rows if r[1] > 0.1]
+    return {"peak_ratio": peak[3], "peak_strain": peak[1], "mean_ratio_past_0.1": sum(late) / len(late) if late else None,
+            "last_strain": rows[-1][1], "last_ratio": rows[-1][3], "last_eps_v": rows[-1][4], "lines": len(rows)}
+
+
+def save_curve(v):
+    """--full's curve file of variant v, gzipped under results/scene_run_a/"""
+    folder = os.path.join(RESULTS, "scene_run_a")
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(BASE, "full_" + v, "curve.run_a.dat"), "rb") as src, \
+            gzip.open(os.path.join(folder, "curve.run_a.%s.dat.gz" % v), "wb") as dst:
+        shutil.copyfileobj(src, dst)
 
 
 def run_a_speedup():
