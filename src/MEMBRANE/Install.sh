@@ -30,12 +30,15 @@ action () {
 # no dependency beyond MOLECULE (bonds)
 action membrane_contact.h
 action membrane_compile.h
+action membrane_group_atoms.h
 action bond_membrane.cpp
 action bond_membrane.h
 action fix_membrane_contacts.cpp
 action fix_membrane_contacts.h
 action fix_membrane_facets.cpp
 action fix_membrane_facets.h
+action fix_membrane_nve.cpp
+action fix_membrane_nve.h
 action fix_membrane_pressure.cpp
 action fix_membrane_pressure.h
 action fix_membrane_servo.cpp

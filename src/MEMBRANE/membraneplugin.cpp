@@ -22,6 +22,7 @@
 #include "bond_membrane.h"
 #include "compute_membrane_outside.h"
 #include "fix_membrane_contacts.h"
+#include "fix_membrane_nve.h"
 #include "fix_membrane_pressure.h"
 #include "fix_membrane_servo.h"
 #include "fix_platen.h"
@@ -53,6 +54,8 @@ const Entry entries[] = {
      nullptr},
     {"fix", "MEMBRANE_CONTACTS", "MEMBRANE bodies' contact counts (internal, tdamp body)", nullptr,
      &create_with_args<FixMembraneContacts>},
+    {"fix", "membrane/nve", "MEMBRANE NVE integration of a group's atoms from a list of them",
+     nullptr, &create_with_args<FixMembraneNVE>},
     {"fix", "membrane/pressure", "MEMBRANE confining pressure on facets", nullptr,
      &create_with_args<FixMembranePressure>},
     {"fix", "membrane/servo", "MEMBRANE integral controller (undrained test)", nullptr,

@@ -28,6 +28,7 @@
 #include "group.h"
 #include "math_extra.h"
 #include "memory.h"
+#include "neighbor.h"
 
 #include <cstring>
 
@@ -52,6 +53,7 @@ PlatenSeal::~PlatenSeal()
 
 void PlatenSeal::set_group(const char *name)
 {
+  ring.invalidate();
   if (strcmp(name, "none") == 0) {
     group_index = -1;
     bit = 0;
@@ -68,6 +70,7 @@ void PlatenSeal::set_group(const char *name)
 
 void PlatenSeal::check(int groupbit, int igroup)
 {
+  ring.invalidate();    // a new run (neighbor->ncalls starts again) or another group
   if (!bit) return;
   int both = 0, allboth;
   for (int i = 0; i < atom->nlocal; i++)
@@ -88,12 +91,11 @@ void PlatenSeal::start()
   if (!bit) return;
   double **x = atom->x;
   double **v = atom->v;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & bit) {
-      state[i][0] = x[i][2];
-      state[i][1] = v[i][2];
-      state[i][2] = 0.0;
-    }
+  for (const int i : ring.get(atom, neighbor, bit)) {
+    state[i][0] = x[i][2];
+    state[i][1] = v[i][2];
+    state[i][2] = 0.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -106,15 +108,12 @@ void PlatenSeal::apply(int setz, const double *pivot, const double *normal, cons
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const double mvv2e = force->mvv2e;
   double dn[3];
   cross3(omega, normal, dn);
   const double nz = normal[2];
   double w = 0.0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & bit)) continue;
+  for (const int i : ring.get(atom, neighbor, bit)) {
     const double rx = x[i][0] - pivot[0], ry = x[i][1] - pivot[1];
     const double h = normal[0] * rx + normal[1] * ry;
     double *s = state[i];
@@ -180,5 +179,5 @@ void PlatenSeal::unpack(int i, const double *buf)
 
 double PlatenSeal::memory_usage() const
 {
-  return (double) atom->nmax * NSTATE * sizeof(double);
+  return (double) atom->nmax * NSTATE * sizeof(double) + ring.memory_usage();
 }

@@ -22,6 +22,7 @@
 #ifndef LMP_PLATEN_SEAL_H
 #define LMP_PLATEN_SEAL_H
 
+#include "membrane_group_atoms.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -57,6 +58,7 @@ class PlatenSeal : protected Pointers {
  private:
   int group_index, bit;
   double **state;
+  MembraneGroupAtoms ring;    // the seal's owned atoms
   // the seal's work since the fix was defined: from the restart file (all
   // ranks) and on this rank's atoms since, reduced when read
   double work_base, work_local;

@@ -4,6 +4,7 @@ set(MEMBRANE_PLUGIN_STYLE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/bond_membrane.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_facets.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_nve.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_pressure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_membrane_servo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_platen_contact.cpp

@@ -10,7 +10,11 @@ membrane_add_test(test_membrane_errors SOURCES ${_mdir}/test_membrane_errors.cpp
 # fix membrane/servo (the undrained test's controller)
 membrane_add_test(test_membrane_servo SOURCES ${_mdir}/test_membrane_servo.cpp NP 1 2
   LABELS membrane)
-foreach(_t test_membrane_physics test_membrane_parallel test_membrane_errors test_membrane_servo)
+# fix membrane/nve (the nodes' integrator from a list of them) against fix nve
+membrane_add_test(test_membrane_nve SOURCES ${_mdir}/test_membrane_nve.cpp NP 1 2 4
+  LABELS membrane)
+foreach(_t test_membrane_physics test_membrane_parallel test_membrane_errors test_membrane_servo
+    test_membrane_nve)
   target_include_directories(${_t} PRIVATE ${_mdir})
 endforeach()
 # the harness's omp (no membrane/omp style), kokkos_omp (no KOKKOS) and
