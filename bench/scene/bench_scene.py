@@ -19,6 +19,8 @@ same number of warm-up and timed steps.  Separate processes, interleaved,
 node_vs_grain_cost = ((S - G) / nodes) / (G / grains), both per repetition
 (S and G of the same round), the guard's share (S - S_noguard) / S and
 threads_vs_ranks = S_omp / S per step (> 1: the ranks are faster);
+S_nve = S with -var nodeint nve (LAMMPS's fix nve for the nodes and rings),
+membrane_nve_vs_fix_nve = S / S_nve per step (and of the Modify section);
 largest_dt_passing is taken from the accuracy benchmark's files.
 --perf: one more S run on 1 rank under `perf record` (when perf is there),
 its symbols' shares of the samples ("where a node's time goes").
@@ -310,12 +312,14 @@ def main():
         var = run_vars(a, os.path.join(BASE, name), nseg, "no" if v == "S_noguard" else "yes")
         if v == "S_new":
             var.update(new)
+        if v == "S_nve":
+            var["nodeint"] = "nve"
         return launch(name, "in.run", var,
                       a.np, a.lmp, omp=a.np if v == "S_omp" else None,
                       links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")])
 
     new = dict(kv.split("=", 1) for kv in a.new.split(",")) if a.new else {}
-    variants = ["S", "G", "S_noguard", "S_omp"] + (["S_new"] if new else [])
+    variants = ["S", "G", "S_noguard", "S_omp", "S_nve"] + (["S_new"] if new else [])
     runs, cmds = repeat(variants, a.reps, one)
     per_step = {v: [r["loop"] / r["steps"] for r in runs[v]] for v in variants}
     grains = runs["G"][0]["atoms"]
@@ -324,6 +328,8 @@ def main():
     node = [((s - g) / nodes) / (g / grains) for s, g in zip(per_step["S"], per_step["G"])]
     guard = [1 - n / s for s, n in zip(per_step["S"], per_step["S_noguard"])]
     threads = [t / s for s, t in zip(per_step["S"], per_step["S_omp"])]
+    nodeint = [s / n for s, n in zip(per_step["S"], per_step["S_nve"])]
+    nodeint_modify = [s["sections"]["Modify"] / n["sections"]["Modify"] for s, n in zip(runs["S"], runs["S_nve"])]
     res = dict(
         head, settings={"scale": "paper", "run": a.run, "dt": a.dt, "tshare": a.tshare, "ranks": a.np,
                   "threads_per_rank": 1, "steps_timed": runs["S"][0]["steps"], "warmup_steps": nseg,
@@ -333,12 +339,15 @@ def main():
         variants={"S": "examples/triaxial/in.run (run %s), everything it does" % a.run,
                   "S_noguard": "in.run -var guard no",
                   "S_omp": "in.run on 1 rank x %d OpenMP threads (-sf omp)" % a.np,
+                  "S_nve": "in.run -var nodeint nve: the nodes and rings integrated by LAMMPS's fix nve "
+                           "instead of fix membrane/nve",
                   "G": "bench/scene/in.scene_grains: the grains alone in a hard cylinder, same law, dt, skin, balance"},
         per_step_s={v: stats(per_step[v]) for v in variants},
         breakdown_per_step_s={v: {k: stats([r["sections"][k] / r["steps"] for r in runs[v]]) for k in SECTIONS}
                               for v in variants},
         scene_vs_grains_cylinder=stats(ratio), node_vs_grain_cost=stats(node), guard_share_of_scene=stats(guard),
         threads_vs_ranks=stats(threads),
+        membrane_nve_vs_fix_nve=stats(nodeint), membrane_nve_vs_fix_nve_modify=stats(nodeint_modify),
         largest_dt_passing=largest_dt_passing(),
         run_a_speedup_vs_tshare3_dt3e6=run_a_speedup(),
         targets={"scene_vs_grains_cylinder": "<= 1.3", "node_vs_grain_cost": "<= 0.5"})
@@ -359,6 +368,8 @@ def main():
         fmt(res["scene_vs_grains_cylinder"], "%.3f"), fmt(res["node_vs_grain_cost"], "%.3f"),
         100 * res["guard_share_of_scene"]["median"]))
     print("1 rank x %d threads / %d ranks: %s" % (a.np, a.np, fmt(res["threads_vs_ranks"], "%.3f")))
+    print("fix membrane/nve / fix nve for the nodes: loop %s, Modify %s" % (
+        fmt(res["membrane_nve_vs_fix_nve"], "%.3f"), fmt(res["membrane_nve_vs_fix_nve_modify"], "%.3f")))
     if new:
         print("S / S_new for the same strain (%d against %d steps): %s" % (
             runs["S"][0]["steps"], res["new_steps_timed"], fmt(res["new_vs_S_same_strain_speedup"], "%.3f")))

@@ -21,7 +21,9 @@ recorder):
   * bench/scene: in.run's steps per 0.1 % of strain (run a and c) from the
     sample's H0, the timed part of a run without its warm-up segment, and
     the largest passing dt read from the accuracy benchmark's files, and
-    the pair style against gran/hertz/history per repetition (--pair).
+    the pair style against gran/hertz/history per repetition (--pair), and
+    run (a) to 25 % with today's and the new settings (--full): the wall-time
+    ratio and each run's curve summarised and kept.
 """
 import json
 import os
@@ -323,6 +325,57 @@ class Scene(unittest.TestCase):
         self.assertEqual([round(x, 5) for x in r["body_vs_hertz_pair"]["values"]], [round(1.1 / 1.2, 5), 0.9, 0.8])
         self.assertAlmostEqual(r["default_vs_hertz_loop"]["median"], 1.2)   # loop = 2 Pair here
         self.assertEqual(r["settings"]["steps_timed"], 3000)
+
+    def test_full_run_a_ratio_and_curves(self):
+        # today 1200 s wall / 1190 s loop over 2 runs, new 700 / 690; their
+        # curves: sigma/sigma0 peaks 2.4 at 2 % (today) and 2.3 at 3 % (new)
+        seen, written = [], {}
+        curves = {"today": [(0.0, 1.0, -0.0), (0.02, 2.4, -0.01), (0.15, 2.0, -0.04), (0.25, 2.1, -0.05)],
+                  "new": [(0.0, 1.0, -0.0), (0.03, 2.3, -0.01), (0.2, 2.2, -0.04), (0.25, 2.0, -0.06)]}
+        wall = {"today": 1200.0, "new": 700.0}
+        clock = [0.0]    # the time: each run takes its wall time
+
+        def fake_run(cmd, **kw):
+            seen.append(cmd)
+            v = "today" if "tshare 3" in " ".join(cmd) else "new"
+            folder = os.path.dirname(cmd[cmd.index("-log") + 1])
+            with open(os.path.join(folder, "curve.run_a.dat"), "w") as f:
+                f.write("# Time-averaged data for fix curve\n# TimeStep v_strain ...\n")
+                for e, r, ev in curves[v]:
+                    f.write(" ".join(str(x) for x in [100, e, 1.0, r, ev] + [0.0] * 13) + "\n")
+            clock[0] += wall[v]
+            return mock.Mock(returncode=0)
+
+        def fake_parse(log):
+            v = os.path.basename(os.path.dirname(log)).split("_")[1]
+            loop = wall[v] - 10.0
+            return [{"loop": loop / 2, "steps": 100, "atoms": 5, "sections": {"Pair": 1.0}},
+                    {"loop": loop / 2, "steps": 100, "atoms": 5, "sections": {"Pair": 2.0}}]
+
+        with tempfile.TemporaryDirectory() as d:
+            a = mock.Mock(np=2, lmp="lmp", strain_max="0.25", new="tshare=body,dt=5e-6,mnode_scale=2")
+            with mock.patch.object(bench_scene.subprocess, "run", fake_run), \
+                    mock.patch.object(bench_scene, "BASE", d), \
+                    mock.patch.object(bench_scene, "RESULTS", d), \
+                    mock.patch.object(bench_scene, "parse_runs", fake_parse), \
+                    mock.patch.object(bench_scene.time, "time", lambda: clock[0]), \
+                    mock.patch.object(bench_scene, "write_json", lambda name, res: written.update({name: res})), \
+                    mock.patch("builtins.print"):
+                bench_scene.full_run_a(a, d, {})
+                kept = sorted(os.listdir(os.path.join(d, "scene_run_a")))
+        self.assertEqual(len(seen), 2)
+        self.assertIn("-var tshare 3 -var dt 3e-06", " ".join(seen[0]))
+        self.assertIn("-var tshare body -var dt 5e-6 -var mnode_scale 2", " ".join(seen[1]))
+        self.assertTrue(all("-var strain_max 0.25" in " ".join(c) for c in seen))
+        r = written["scene_run_a.json"]
+        self.assertAlmostEqual(r["run_a_speedup_vs_tshare3_dt3e6"], 1200.0 / 700.0)
+        self.assertAlmostEqual(r["run_a_loop_speedup"], 1190.0 / 690.0)
+        self.assertEqual(r["runs"]["today"]["sections_s"]["Pair"], 3.0)
+        c = r["runs"]["today"]["curve"]
+        self.assertEqual((c["peak_ratio"], c["peak_strain"], c["last_eps_v"], c["lines"]), (2.4, 0.02, -0.05, 4))
+        self.assertAlmostEqual(c["mean_ratio_past_0.1"], 2.05)
+        self.assertEqual((r["runs"]["new"]["curve"]["peak_strain"], r["runs"]["new"]["curve"]["last_ratio"]), (0.03, 2.0))
+        self.assertEqual(kept, ["curve.run_a.new.dat.gz", "curve.run_a.today.dat.gz"])
 
 
 if __name__ == "__main__":

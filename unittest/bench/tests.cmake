@@ -6,4 +6,4 @@
 membrane_add_lmp_test(bench_scene
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/bench/test_bench_scene.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/unittest/bench
-  PASS_REGEX "Ran 13 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "bench" TIMEOUT 120)
+  PASS_REGEX "Ran 14 tests.*OK" FAIL_REGEX "FAIL|Error" LABELS "bench" TIMEOUT 120)
