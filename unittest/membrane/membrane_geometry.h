@@ -100,6 +100,25 @@ inline void run_lattice_tool(const std::string &args, const std::string &file)
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
 }
 
+// a jittered, moving cylinder (N = 38 nodes per ring, 11 rings, radius 3 mm)
+// written by rank 0 to file; its seam (theta = 0, y = 0, x > 0) lies on a
+// processor boundary with seam_processors() for 2 and 4 ranks
+inline void moving_cylinder(const std::string &file)
+{
+  if (membrane_testing::rank() == 0)
+    run_lattice_tool("--radius 3e-3 --height 4e-3 --jitter 0.05 --velocity-jitter 0.2 --seed 7",
+                     file);
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+inline std::string seam_processors(MPI_Comm comm)
+{
+  const int n = membrane_testing::nranks(comm);
+  if (n == 2) return "processors 1 2 1\n";
+  if (n == 4) return "processors 2 2 1\n";
+  return "";
+}
+
 // the common head of a membrane input: box, pressure fix, data file
 inline std::string scene(const std::string &box, const std::string &data,
                          const std::string &pressure, const std::string &bond = "membrane 0.5 1e-3",

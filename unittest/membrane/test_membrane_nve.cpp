@@ -21,20 +21,14 @@ std::string datafile()
   return path("nve-np" + std::to_string(nranks()) + ".data");
 }
 
-// a jittered, moving cylinder (38 nodes per ring, 11 rings), as
-// test_membrane_parallel's; its seam on a processor boundary for 2 and 4 ranks
 void make_data()
 {
-  if (rank() == 0)
-    run_lattice_tool("--radius 3e-3 --height 4e-3 --jitter 0.05 --velocity-jitter 0.2 --seed 7",
-                     datafile());
-  MPI_Barrier(MPI_COMM_WORLD);
+  moving_cylinder(datafile());
 }
 
 std::string head(MPI_Comm comm)
 {
-  const int n = nranks(comm);
-  const std::string procs = n == 2 ? "processors 1 2 1\n" : n == 4 ? "processors 2 2 1\n" : "";
+  const std::string procs = seam_processors(comm);
   // every other node in group odd, interleaved in memory with the rest;
   // atoms re-sorted every 20 steps and lists rebuilt when needed
   return "variable p equal 500.0+0.5*step\nvariable zlo equal 0.6e-3\n"

@@ -24,19 +24,13 @@ std::string datafile()
 // a jittered, moving cylinder: N = 38 nodes per ring, 11 rings
 void make_data()
 {
-  if (rank() == 0)
-    run_lattice_tool("--radius 3e-3 --height 4e-3 --jitter 0.05 --velocity-jitter 0.2 --seed 7",
-                     datafile());
-  MPI_Barrier(MPI_COMM_WORLD);
+  moving_cylinder(datafile());
 }
 
 // the seam (theta = 0, y = 0, x > 0) lies on a processor boundary for 2 and 4 ranks
 std::string procs(MPI_Comm comm)
 {
-  const int n = nranks(comm);
-  if (n == 2) return "processors 1 2 1\n";
-  if (n == 4) return "processors 2 2 1\n";
-  return "";
+  return seam_processors(comm);
 }
 
 std::string head(MPI_Comm comm, const std::string &bond = "membrane 0.5 1e-3")
