@@ -155,6 +155,13 @@ add("pair", "pair_no_ghost_velocity_hybrid", mem(head=MEM_HEAD.replace("comm_mod
     "pair_style gran/fazekas/history\npair_coeff * * 1e6 1 1e4 1 0.5")),
     r"requires ghost atoms to store velocity: use 'comm_modify vel yes'", P, ["np2"])
 
+# fix membrane/nve (the messages also in unittest/membrane/test_membrane_nve.cpp)
+N = r"[Ff]ix membrane/nve"
+add("nve", "membrane_nve_argument", SPHERE + PAIR + "fix n all membrane/nve sphere\n",
+    r"Illegal fix membrane/nve command: it takes no arguments", N, ["np2"])
+add("nve", "membrane_nve_respa", SPHERE + PAIR + "fix n all membrane/nve\nrun_style respa 2 2\n"
+    "timestep 1e-7\nrun 1\n", r"Fix membrane/nve does not support run_style respa", N, ["np2"])
+
 # granular sub-models fazekas in pair granular and fix wall/gran
 W = r"[Gg]ranular .*fazekas|fix wall/gran|pair_coeff"
 add("submodel", "wallgran_normal_negative_kn", SPHERE_RUN +
