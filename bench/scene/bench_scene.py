@@ -243,15 +243,22 @@ def save_curve(v):
 
 
 def run_a_speedup():
-    """the wall-time ratio of --full's run (a) (results/scene_run_a.json),
-    with its settings and source; None where it was not run"""
-    path = os.path.join(RESULTS, "scene_run_a.json")
-    if not os.path.exists(path):
+    """the wall-time ratios of --full's run (a) pairs (results/scene_run_a.json,
+    the latest, and earlier pairs kept as results/scene_run_a_<commit>.json):
+    their median and range, and each pair with its settings, commit and
+    source; None where none was run"""
+    names = sorted(n for n in os.listdir(RESULTS) if n.startswith("scene_run_a") and n.endswith(".json"))
+    pairs = []
+    for name in names:
+        with open(os.path.join(RESULTS, name)) as f:
+            r = json.load(f)
+        pairs.append({"ratio": r["run_a_speedup_vs_tshare3_dt3e6"],
+                      "wall_s": {v: r["runs"][v]["wall_s"] for v in r["runs"]},
+                      "new": r["settings"]["variants"]["new"], "commit": r["commit"],
+                      "source": "bench/results/" + name})
+    if not pairs:
         return None
-    with open(path) as f:
-        r = json.load(f)
-    return {"ratio": r["run_a_speedup_vs_tshare3_dt3e6"], "wall_s": {v: r["runs"][v]["wall_s"] for v in r["runs"]},
-            "new": r["settings"]["variants"]["new"], "commit": r["commit"], "source": "bench/results/scene_run_a.json"}
+    return dict(stats([p["ratio"] for p in pairs]), pairs=pairs)
 
 
 def plot(res, path):

@@ -376,6 +376,17 @@ class Scene(unittest.TestCase):
         self.assertAlmostEqual(c["mean_ratio_past_0.1"], 2.05)
         self.assertEqual((r["runs"]["new"]["curve"]["peak_strain"], r["runs"]["new"]["curve"]["last_ratio"]), (0.03, 2.0))
         self.assertEqual(kept, ["curve.run_a.new.dat.gz", "curve.run_a.today.dat.gz"])
+        # scene.json's key: every pair kept, their median
+        with tempfile.TemporaryDirectory() as d:
+            with mock.patch.object(bench_scene, "RESULTS", d):
+                self.assertIsNone(bench_scene.run_a_speedup())
+                for name, wt, wn in (("scene_run_a.json", 1200.0, 700.0), ("scene_run_a_abc.json", 1300.0, 700.0)):
+                    with open(os.path.join(d, name), "w") as f:
+                        json.dump(dict(r, commit="abc", run_a_speedup_vs_tshare3_dt3e6=wt / wn), f)
+                s = bench_scene.run_a_speedup()
+        self.assertEqual(len(s["pairs"]), 2)
+        self.assertAlmostEqual(s["median"], (1200.0 / 700.0 + 1300.0 / 700.0) / 2)
+        self.assertEqual(s["pairs"][1]["source"], "bench/results/scene_run_a_abc.json")
 
 
 if __name__ == "__main__":
