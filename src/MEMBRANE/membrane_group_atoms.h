@@ -15,8 +15,8 @@
    that count or nlocal has changed since it was made, and after
    invalidate(), which a style calls from init() (a run's setup moves and
    sorts the atoms, then sets the count back to 0) and whenever the group
-   changes.  Not for dynamic groups
-   (their membership changes without a neighbour build).
+   changes.  Not for dynamic groups (their membership changes without a
+   neighbour build).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_MEMBRANE_GROUP_ATOMS_H

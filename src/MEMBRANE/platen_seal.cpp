@@ -61,6 +61,9 @@ void PlatenSeal::set_group(const char *name)
   }
   group_index = group->find(name);
   if (group_index < 0) error->all(FLERR, "Fix platen: seal group {} does not exist", name);
+  // the seal's loops keep a list of the group's atoms between neighbour builds
+  if (group->dynamic[group_index])
+    error->all(FLERR, "Fix platen: seal group {} must not be a dynamic group", name);
   bit = group->bitmask[group_index];
 }
 

@@ -662,6 +662,8 @@ TEST(PlatenSeal, RingFollowsTheTiltingPlane)
   l.cmd("fix_modify top seal none\nfix_modify bot seal all");
   expect_error(l, "run 0", "atoms are both in the contact group grains and in the seal group all");
   expect_error(l, "fix_modify top seal nosuchgroup", "seal group nosuchgroup does not exist");
+  l.cmd("variable one atom 1\ngroup moving dynamic all var one");
+  expect_error(l, "fix_modify top seal moving", "seal group moving must not be a dynamic group");
 }
 
 // write_restart after N steps, read_restart, re-specify the fixes, N steps:
