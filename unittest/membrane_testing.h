@@ -7,6 +7,7 @@
 #define MEMBRANE_TESTING_H
 
 #include "atom.h"
+#include "exceptions.h"
 #include "input.h"
 #include "lammps.h"
 #include "library.h"
@@ -17,7 +18,9 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <mpi.h>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,6 +76,20 @@ class Lmp {
 
   LAMMPS_NS::LAMMPS *lmp;
 };
+
+// the command (one, or several separated by newlines) must stop with a
+// LAMMPS error whose message matches the regular expression re
+inline void expect_error(Lmp &l, const std::string &command, const std::string &re)
+{
+  try {
+    l.cmd(command);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(re)))
+        << "message: " << e.what() << "\nexpected: " << re;
+    return;
+  }
+  ADD_FAILURE() << "no error from: " << command;
+}
 
 inline int rank(MPI_Comm comm = MPI_COMM_WORLD)
 {

@@ -26,7 +26,8 @@ largest_dt_passing is taken from the accuracy benchmark's files.
 its symbols' shares of the samples ("where a node's time goes").
 --full --new VARS (instead of all that; [--strain-max 0.25]): run (a) to
 25 % with today's settings (tshare 3, dt 3e-6) and with VARS, one after the
-other: bench/results/scene_run_a.json, whose wall-time ratio is
+other: bench/results/scene_run_a.json; the wall-time ratios of it and of the
+earlier pairs kept as scene_run_a_<commit>.json (median, range) are
 run_a_speedup_vs_tshare3_dt3e-6 in scene.json.
 --pair (instead of all that; with --dt 1e-6 --np 1 for issue 20's measure):
 G's grains with the pair style's default, with tshare 3, with tdamp body
@@ -184,6 +185,11 @@ def pair_vs_hertz(a, prep, head):
     print("wrote", path)
 
 
+def new_vars(spec):
+    """--new's in.run variables, "name=value,name=value" as a dict ({} for None)"""
+    return dict(kv.split("=", 1) for kv in spec.split(",")) if spec else {}
+
+
 def full_run_a(a, prep, head):
     """--full: in.run's run (a) at the paper's scale from the prepared sample
     to --strain-max with everything it writes (curve, path, dumps, restarts,
@@ -192,7 +198,7 @@ def full_run_a(a, prep, head):
     and LAMMPS's loop time summed over its runs; run_a_speedup = today's wall
     time / the new one's (results/scene_run_a.json); each run's curve summarised
     (curve_summary) and kept (results/scene_run_a/, gzipped)"""
-    new = dict(kv.split("=", 1) for kv in a.new.split(","))
+    new = new_vars(a.new)
     settings = {"today": {"tshare": 3, "dt": 3e-6}, "new": new}
     res = dict(head, settings={"scale": "paper", "run": "a", "ranks": a.np, "strain_max": a.strain_max,
                                "sample": "examples/triaxial/reference-paper/state/prep.restart.gz",
@@ -325,7 +331,7 @@ def main():
                       a.np, a.lmp, omp=a.np if v == "S_omp" else None,
                       links=[os.path.join(prep, f) for f in ("prep.restart", "prep.vars")])
 
-    new = dict(kv.split("=", 1) for kv in a.new.split(",")) if a.new else {}
+    new = new_vars(a.new)
     variants = ["S", "G", "S_noguard", "S_omp", "S_nve"] + (["S_new"] if new else [])
     runs, cmds = repeat(variants, a.reps, one)
     per_step = {v: [r["loop"] / r["steps"] for r in runs[v]] for v in variants}

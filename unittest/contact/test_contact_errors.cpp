@@ -29,14 +29,7 @@ void expect_error(const std::string &setup, const std::string &bad, const std::s
 {
   Lmp l(MPI_COMM_SELF);
   l.cmd(setup);
-  try {
-    l.cmd(bad);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(re)))
-        << "message: " << e.what() << "\nexpected: " << re;
-    return;
-  }
-  ADD_FAILURE() << "no error for: " << bad;
+  membrane_testing::expect_error(l, bad, re);
 }
 }    // namespace
 

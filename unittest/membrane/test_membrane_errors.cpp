@@ -27,17 +27,10 @@ const std::string BOX = "-2e-3 2e-3 -2e-3 2e-3 -2e-3 2e-3";
 const std::array<double, 6> DBOX = {-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3};
 
 // run the commands; the last one must throw with a message matching re
-void expect_error(Lmp &l, const std::vector<std::string> &lines, const std::string &re)
+void expect_error_lines(Lmp &l, const std::vector<std::string> &lines, const std::string &re)
 {
   for (size_t i = 0; i + 1 < lines.size(); ++i) l.cmd(lines[i]);
-  try {
-    l.lmp->input->one(lines.back());
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(re)))
-        << "message: " << e.what() << "\nexpected: " << re;
-    return;
-  }
-  ADD_FAILURE() << "no error from: " << lines.back();
+  membrane_testing::expect_error(l, lines.back(), re);
 }
 
 std::vector<std::string> lines_of(const std::string &text)
@@ -60,7 +53,7 @@ TEST(MembraneErrors, FacetNamesMissingAtom)
   auto v = lines_of(scene(BOX, path("err-missing.data"), "500.0"));
   // stop at read_data
   while (v.back().rfind("read_data", 0) != 0) v.pop_back();
-  expect_error(
+  expect_error_lines(
       l, v,
       "Fix membrane/pressure: facet 2 4 99 in Facets section names an atom that does not exist");
 }
@@ -73,7 +66,7 @@ TEST(MembraneErrors, FacetWithRepeatedAtom)
   Lmp l(MPI_COMM_SELF);
   auto v = lines_of(scene(BOX, path("err-repeat.data"), "500.0"));
   while (v.back().rfind("read_data", 0) != 0) v.pop_back();
-  expect_error(l, v, "degenerate facet 2 4 2 in Facets section \\(repeated atom\\)");
+  expect_error_lines(l, v, "degenerate facet 2 4 2 in Facets section \\(repeated atom\\)");
 }
 
 TEST(MembraneErrors, ZeroAreaFacet)
@@ -84,21 +77,21 @@ TEST(MembraneErrors, ZeroAreaFacet)
   write_data(path("err-flat.data"), m, DBOX);
   Lmp l(MPI_COMM_SELF);
   l.cmd(scene(BOX, path("err-flat.data"), "500.0"));
-  expect_error(l, {"run 0"}, "Fix membrane/pressure press: 1 degenerate facets \\(zero area");
+  expect_error(l, "run 0", "Fix membrane/pressure press: 1 degenerate facets \\(zero area");
 }
 
 TEST(MembraneErrors, WrongAtomStyle)
 {
   Lmp l(MPI_COMM_SELF);
-  expect_error(l,
-               {"units si", "atom_style sphere", "region box block " + BOX, "create_box 1 box",
-                "fix press all membrane/pressure 500.0"},
-               "Fix membrane/pressure requires atom IDs and an atom map");
+  expect_error_lines(l,
+                     {"units si", "atom_style sphere", "region box block " + BOX,
+                      "create_box 1 box", "fix press all membrane/pressure 500.0"},
+                     "Fix membrane/pressure requires atom IDs and an atom map");
   Lmp l2(MPI_COMM_SELF);
-  expect_error(l2,
-               {"units si", "atom_style sphere", "region box block " + BOX, "create_box 1 box",
-                "bond_style membrane"},
-               "[Bb]ond_style command when no bonds allowed");
+  expect_error_lines(l2,
+                     {"units si", "atom_style sphere", "region box block " + BOX,
+                      "create_box 1 box", "bond_style membrane"},
+                     "[Bb]ond_style command when no bonds allowed");
 }
 
 TEST(MembraneErrors, PressureFixWithoutTopology)
@@ -109,8 +102,9 @@ TEST(MembraneErrors, PressureFixWithoutTopology)
   Lmp l(MPI_COMM_SELF);
   std::string s = scene(BOX, path("err-nofacets.data"), "");
   l.cmd(s);
-  expect_error(l, {"fix press all membrane/pressure 500.0", "run 0"},
-               "Fix membrane/pressure press has no facets \\(pressure fix without its topology\\)");
+  expect_error_lines(
+      l, {"fix press all membrane/pressure 500.0", "run 0"},
+      "Fix membrane/pressure press has no facets \\(pressure fix without its topology\\)");
 }
 
 // a command that moves atoms between processors (here balance, whose init
@@ -130,9 +124,10 @@ TEST(MembraneErrors, FacetsDiscardedBeforeTheFixIsDefined)
   Lmp l(MPI_COMM_SELF);
   l.cmd("read_restart " + path("err-balance.restart"));
   l.cmd("balance 1.0 x uniform");
-  expect_error(l, {"fix press all membrane/pressure 500.0", "run 0"},
-               "Fix membrane/pressure press has no facets .*after read_restart, define the fix "
-               "before balance, displace_atoms or any other command that moves atoms");
+  expect_error_lines(
+      l, {"fix press all membrane/pressure 500.0", "run 0"},
+      "Fix membrane/pressure press has no facets .*after read_restart, define the fix "
+      "before balance, displace_atoms or any other command that moves atoms");
   // defined before the balance command, the fix keeps its facets
   Lmp l2(MPI_COMM_SELF);
   l2.cmd("read_restart " + path("err-balance.restart"));
@@ -147,9 +142,9 @@ TEST(MembraneErrors, BondStyleNeedsGhostVelocities)
   write_data(path("err-vel.data"), m, DBOX);
   Lmp l(MPI_COMM_SELF);
   l.cmd(scene(BOX, path("err-vel.data"), "500.0"));
-  expect_error(l, {"comm_modify vel no", "run 0"},
-               "Bond style membrane requires ghost atoms that store velocities: use "
-               "'comm_modify vel yes'");
+  expect_error_lines(l, {"comm_modify vel no", "run 0"},
+                     "Bond style membrane requires ghost atoms that store velocities: use "
+                     "'comm_modify vel yes'");
 }
 
 TEST(MembraneErrors, NegativeCoefficients)
@@ -158,11 +153,11 @@ TEST(MembraneErrors, NegativeCoefficients)
   write_data(path("err-coeff.data"), m, DBOX);
   Lmp l(MPI_COMM_SELF);
   l.cmd(scene(BOX, path("err-coeff.data"), "500.0"));
-  expect_error(l, {"bond_coeff 1 -0.5 1e-3"},
-               "Bond style membrane: spring constant ks must be >= 0");
-  expect_error(l, {"bond_coeff 1 0.5 -1e-3"},
-               "Bond style membrane: damping constant gs must be >= 0");
-  expect_error(l, {"bond_coeff 1 0.5"}, "bond style membrane expects 'type ks gs'");
+  expect_error_lines(l, {"bond_coeff 1 -0.5 1e-3"},
+                     "Bond style membrane: spring constant ks must be >= 0");
+  expect_error_lines(l, {"bond_coeff 1 0.5 -1e-3"},
+                     "Bond style membrane: damping constant gs must be >= 0");
+  expect_error(l, "bond_coeff 1 0.5", "bond style membrane expects 'type ks gs'");
 }
 
 TEST(MembraneErrors, PressureVariableMustBeEqualStyle)
@@ -172,11 +167,13 @@ TEST(MembraneErrors, PressureVariableMustBeEqualStyle)
   Lmp l(MPI_COMM_SELF);
   l.cmd("variable pa atom x*1e5");
   l.cmd(scene(BOX, path("err-var.data"), "v_pa"));
-  expect_error(l, {"run 0"},
-               "Variable pa for fix membrane/pressure pressure must be an equal-style variable");
+  expect_error_lines(
+      l, {"run 0"},
+      "Variable pa for fix membrane/pressure pressure must be an equal-style variable");
   Lmp l2(MPI_COMM_SELF);
   l2.cmd(scene(BOX, path("err-var.data"), "v_nope"));
-  expect_error(l2, {"run 0"}, "Variable nope for fix membrane/pressure pressure does not exist");
+  expect_error_lines(l2, {"run 0"},
+                     "Variable nope for fix membrane/pressure pressure does not exist");
 }
 
 TEST(MembraneErrors, BadKeywordAndCaps)
@@ -186,10 +183,10 @@ TEST(MembraneErrors, BadKeywordAndCaps)
   Lmp l(MPI_COMM_SELF);
   l.cmd("units si\natom_style hybrid sphere bond\nregion box block " + BOX +
         "\ncreate_box 1 box bond/types 1");
-  expect_error(l, {"fix press all membrane/pressure 500.0 bogus"},
-               "Unknown fix membrane/pressure keyword: bogus");
-  expect_error(l, {"fix press all membrane/pressure 500.0 caps 1.0 0.0"},
-               "caps: zlo 1 must be below zhi 0");
+  expect_error_lines(l, {"fix press all membrane/pressure 500.0 bogus"},
+                     "Unknown fix membrane/pressure keyword: bogus");
+  expect_error_lines(l, {"fix press all membrane/pressure 500.0 caps 1.0 0.0"},
+                     "caps: zlo 1 must be below zhi 0");
 }
 
 // a closed tetrahedron: counter-clockwise facets seen from outside run; the
@@ -212,9 +209,10 @@ TEST(MembraneErrors, InwardFacets)
   }
   Lmp l(MPI_COMM_SELF);
   l.cmd(scene(BOX, path("tet-in.data"), "500.0"));
-  expect_error(l, {"run 0"},
-               "Fix membrane/pressure press: the facets are oriented inward \\(enclosed volume "
-               "-1.66667e-10 < 0\\)");
+  expect_error_lines(
+      l, {"run 0"},
+      "Fix membrane/pressure press: the facets are oriented inward \\(enclosed volume "
+      "-1.66667e-10 < 0\\)");
 }
 
 // delete_atoms of some, not all, nodes of a facet leaves facets that name
@@ -226,9 +224,10 @@ TEST(MembraneErrors, DeletedNodeOfAFacet)
   Lmp l(MPI_COMM_SELF);
   l.cmd(scene(BOX, path("err-delete.data"), "500.0"));
   l.cmd("run 0 post no");
-  expect_error(l, {"group one id 2", "delete_atoms group one bond yes", "run 0 post no"},
-               "Fix membrane/pressure press: 1 facets but 2 stored copies instead of 3 per facet: "
-               "some nodes of a facet were deleted");
+  expect_error_lines(
+      l, {"group one id 2", "delete_atoms group one bond yes", "run 0 post no"},
+      "Fix membrane/pressure press: 1 facets but 2 stored copies instead of 3 per facet: "
+      "some nodes of a facet were deleted");
 }
 
 // a pair style that computes node-node contacts needs their exclusion; with
@@ -242,10 +241,11 @@ TEST(MembraneErrors, NodeNodeContactsNotExcluded)
     Lmp l(MPI_COMM_SELF);
     l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
     l.cmd(pair);
-    expect_error(l, {"run 0 post no"},
-                 "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
-                 "contacts between membrane nodes of types 1 and 1, which overlap their lattice "
-                 "neighbours; exclude them: 'neigh_modify exclude type 1 1'");
+    expect_error_lines(
+        l, {"run 0 post no"},
+        "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
+        "contacts between membrane nodes of types 1 and 1, which overlap their lattice "
+        "neighbours; exclude them: 'neigh_modify exclude type 1 1'");
   }
   {
     Lmp l(MPI_COMM_SELF);
@@ -262,8 +262,8 @@ TEST(MembraneErrors, NodeNodeContactsNotExcluded)
     Lmp l(MPI_COMM_SELF);
     l.cmd(scene(BOX, path("err-exclude.data"), "500.0"));
     l.cmd(pair + "\ngroup some id 1 2\nneigh_modify exclude group some some");
-    expect_error(l, {"run 0 post no"},
-                 "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
-                 "contacts between membrane nodes of types 1 and 1");
+    expect_error_lines(l, {"run 0 post no"},
+                       "Fix membrane/pressure press: pair style gran/fazekas/history would compute "
+                       "contacts between membrane nodes of types 1 and 1");
   }
 }

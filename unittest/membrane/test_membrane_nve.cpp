@@ -3,13 +3,11 @@
 // in between, and with per-type masses; its ERRORs.
 #include "membrane_geometry.h"
 
-#include "exceptions.h"
 #include "input.h"
 #include "neighbor.h"
 
 #include <gtest/gtest.h>
 
-#include <regex>
 
 using namespace membrane_testing;
 using namespace membrane_geometry;
@@ -152,16 +150,6 @@ TEST(MembraneNVE, PerTypeMass)
 TEST(MembraneNVE, Errors)
 {
   make_data();
-  auto expect_error = [](Lmp &l, const std::string &line, const std::string &re) {
-    try {
-      l.lmp->input->one(line);
-    } catch (LAMMPS_NS::LAMMPSException &e) {
-      EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(re)))
-          << "message: " << e.what() << "\nexpected: " << re;
-      return;
-    }
-    ADD_FAILURE() << "no error from: " << line;
-  };
   {
     Lmp l(MPI_COMM_WORLD);
     l.cmd(head(MPI_COMM_WORLD));

@@ -24,18 +24,6 @@ std::string scene()
       std::to_string(DT) + "\nvariable x equal 2.0*(1.0+0.5*time)\nthermo 0\n";
 }
 
-void expect_error(Lmp &l, const std::string &line, const std::string &re)
-{
-  try {
-    l.cmd(line);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(re)))
-        << "message: " << e.what() << "\nexpected: " << re;
-    return;
-  }
-  ADD_FAILURE() << "no error from: " << line;
-}
-
 }    // namespace
 
 // u_N = u0 + K dt sum_{n=1..N} (X_n - X0)/X0 = u0 + K a dt^2 N (N+1) / 2

@@ -14,6 +14,7 @@
 #include <regex>
 #include <string>
 
+using membrane_testing::expect_error;
 using membrane_testing::Lmp;
 
 namespace {
@@ -82,19 +83,6 @@ double hertz_tc(double K, double m, double v0)
   const double p = 2.5;    // int_0^1 (1-x^p)^(-1/2) dx = B(1/p, 1/2) / p
   const double integral = std::tgamma(1 / p) * std::tgamma(0.5) / (p * std::tgamma(1 / p + 0.5));
   return 2.0 * dmax / v0 * integral;
-}
-
-void expect_error(Lmp &l, const std::string &command, const std::string &regex)
-{
-  bool thrown = false;
-  try {
-    l.cmd(command);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    thrown = true;
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(regex)))
-        << "message '" << e.what() << "' does not match '" << regex << "'";
-  }
-  EXPECT_TRUE(thrown) << "no error from: " << command;
 }
 
 }    // namespace
