@@ -51,7 +51,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace MathExtra;
 
-static constexpr int NVALUES = 24;    // length of the global output vector
+static constexpr int NVALUES = 25;    // length of the global output vector
 // doubles in the global restart record after its length: the state (12),
 // the format version, the cumulative energies 21, 23, 24.  Version 1 (12
 // doubles: the state alone) is refused.
@@ -423,7 +423,7 @@ void FixPlaten::end_of_step()
     up, +z when untilted), 20 kinetic energy of the platen body, 21 work of
     the drive, 22 elastic energy in the contacts now, 23 energy dissipated
     in the contacts, 24 work of the seal (21, 23, 24 since the fix was
-    defined)
+    defined), 25 the largest overlap of a sphere with the platen
 ------------------------------------------------------------------------- */
 
 double FixPlaten::compute_vector(int n)
@@ -472,6 +472,8 @@ double FixPlaten::compute_vector(int n)
       return edissip;
     case 23:
       return seal->work();
+    case 24:
+      return largest_overlap();
     default:
       return 0.0;
   }

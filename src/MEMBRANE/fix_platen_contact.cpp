@@ -38,6 +38,7 @@
 #include "respa.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -100,6 +101,8 @@ FixPlatenContact::FixPlatenContact(LAMMPS *lmp, int narg, char **arg) :
   fplaten[0] = fplaten[1] = fplaten[2] = 0.0;
   tplaten[0] = tplaten[1] = tplaten[2] = 0.0;
   ncontact = nlost = 0.0;
+  overlap_local = overlap_all = 0.0;
+  overlap_reduced = 1;
   use_history = size_history = 0;
   scan_all = 0;
   edissip = 0.0;
@@ -367,10 +370,13 @@ void FixPlatenContact::contact_forces()
   // sums on this rank: force on the wall (3), torque about the pivot (3),
   // counts (2), energy dissipated in this step
   double sums[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double omax = 0.0;
   if (energy_tally && dissip_flag)
-    contact_loop<true>(sums);
+    contact_loop<true>(sums, omax);
   else
-    contact_loop<false>(sums);
+    contact_loop<false>(sums, omax);
+  overlap_local = omax;
+  overlap_reduced = 0;
 
   double all[9];
   MPI_Allreduce(sums, all, 9, MPI_DOUBLE, MPI_SUM, world);
@@ -386,10 +392,11 @@ void FixPlatenContact::contact_forces()
 
 /* ----------------------------------------------------------------------
    the loop over the atoms near the wall; ETALLY: the dissipated energy is
-   tallied (sums[8])
+   tallied (sums[8]); omax: the largest r - d of the group's atoms that
+   touch the wall or have passed through it
 ------------------------------------------------------------------------- */
 
-template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
+template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums, double &omax)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -434,6 +441,8 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
   // a cylinder, as fix wall/gran zcylinder), a flat one for the platen
   model->radj = cyl ? -2.0 * zp : 0.0;
 
+  double worst = 0.0;    // omax, kept local in the loop
+
   for (int k = 0; k < nscan; k++) {
     const int i = idx ? idx[k] : k;
     const double ri = radius[i];
@@ -445,7 +454,10 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
     // d < 2r (all atoms are checked at setup); read before write
     if (d <= 0.0 || (!beyond && d >= ri)) {
       if (!(mask[i] & groupbit)) continue;
-      if (d <= 0.0) sums[7] += 1.0;
+      if (d <= 0.0) {
+        sums[7] += 1.0;
+        worst = std::max(worst, ri - d);
+      }
       if (use_history && (full_clear || d < 2.0 * ri)) {
         double *h = history_one[i];
         if (ETALLY) sums[8] += lost_spring_energy(h);    // the opened contact's spring
@@ -455,6 +467,7 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
       continue;
     }
     if (!(mask[i] & groupbit)) continue;
+    if (d < ri) worst = std::max(worst, ri - d);
     sub3(x[i], pivot, rel);
 
     // from the contact point on the wall to the centre: d n, n the unit
@@ -535,6 +548,21 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums)
     sums[5] -= tmp[2] + ti[2];
     sums[6] += 1.0;
   }
+  omax = worst;
+}
+
+/* ----------------------------------------------------------------------
+   the largest overlap with the wall in the last force evaluation over all
+   ranks (0 without contacts); called on every rank, as global output is
+------------------------------------------------------------------------- */
+
+double FixPlatenContact::largest_overlap()
+{
+  if (!overlap_reduced) {
+    MPI_Allreduce(&overlap_local, &overlap_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    overlap_reduced = 1;
+  }
+  return overlap_all;
 }
 
 /* ----------------------------------------------------------------------

@@ -45,6 +45,7 @@ class FixPlatenContact : public Fix {
   double compute_scalar() override;
 
   double memory_usage() override;
+  double largest_overlap();
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
@@ -74,6 +75,12 @@ class FixPlatenContact : public Fix {
   // reduced over all ranks
   double fplaten[3], tplaten[3];
   double ncontact, nlost;
+
+  // the largest overlap r - d of an atom of the group with the wall in the
+  // last force evaluation (atoms through the wall included), on this rank;
+  // reduced over the ranks only when it is read (largest_overlap())
+  double overlap_local, overlap_all;
+  int overlap_reduced;
 
   int use_history, size_history;
   double **history_one;
@@ -110,7 +117,7 @@ class FixPlatenContact : public Fix {
   void use_counts();
   void set_energy_model();
   void build_candidates();
-  template <bool ETALLY> void contact_loop(double *sums);
+  template <bool ETALLY> void contact_loop(double *sums, double &omax);
 };
 
 }    // namespace LAMMPS_NS

@@ -29,7 +29,7 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr int NVALUES = 6;    // length of the global output vector
+static constexpr int NVALUES = 7;    // length of the global output vector
 // doubles in the global restart record after its length: the format
 // version, the dissipated energy (vector 6)
 static constexpr int NRESTART = 2;
@@ -90,7 +90,8 @@ void FixPlatenZCylinder::post_force(int /*vflag*/)
 /* ----------------------------------------------------------------------
    global output: 1-3 contact force on the cylinder, 4 number of contacts,
    5 elastic energy in the contacts now, 6 energy dissipated in the
-   contacts since the fix was defined
+   contacts since the fix was defined, 7 the largest overlap of a sphere
+   with the cylinder
 ------------------------------------------------------------------------- */
 
 double FixPlatenZCylinder::compute_vector(int n)
@@ -106,6 +107,8 @@ double FixPlatenZCylinder::compute_vector(int n)
       return elastic_energy();
     case 5:
       return edissip;
+    case 6:
+      return largest_overlap();
     default:
       return 0.0;
   }

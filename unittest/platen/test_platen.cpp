@@ -547,6 +547,34 @@ TEST(PlatenParallel, OneVsTwoRanks)
   }
 }
 
+// entry 25: the largest overlap r - d of a sphere with the plane, from the
+// contact loop on each rank, against the same number from the platen's own
+// outputs (pivot, axis) reduced over the atoms by LAMMPS (every rank count)
+TEST(PlatenOutput, LargestOverlapIsTheDeepestSphere)
+{
+  Lmp l(MPI_COMM_WORLD);
+  l.cmd(pack_scene(3));
+  // the lower plane z = -R, normal +z; the upper one through its pivot
+  // (1e-4, -2e-4, f_top[1]) with the axis f_top[17-19], normal -axis
+  l.cmd("variable olo atom radius-(z+" + num(R) +
+        ")\n"
+        "variable ux equal f_top[17]\nvariable uy equal f_top[18]\nvariable uz equal f_top[19]\n"
+        "variable zp equal f_top[1]\n"
+        "variable ohi atom radius+v_ux*(x-1e-4)+v_uy*(y+2e-4)+v_uz*(z-v_zp)\n"
+        "compute olo all reduce max v_olo\ncompute ohi all reduce max v_ohi\n"
+        "thermo_style custom step f_bot[25] f_top[25] c_olo c_ohi\nthermo 100\nrun 0");
+  EXPECT_LT(l.var("c_ohi"), 0.0);    // no sphere touches the upper platen yet
+  EXPECT_EQ(l.var("f_top[25]"), 0.0);
+  l.cmd("run 1500");
+  EXPECT_GT(l.var("f_top[10]"), 0.0);
+  EXPECT_GT(l.var("f_bot[10]"), 0.0);
+  EXPECT_NE(l.var("f_top[4]"), 0.0);    // tilted
+  EXPECT_GT(l.var("f_top[25]"), 1e-4 * R);
+  EXPECT_GT(l.var("f_bot[25]"), 1e-4 * R);
+  EXPECT_NEAR(l.var("f_bot[25]"), l.var("c_olo"), 1e-12 * R);
+  EXPECT_NEAR(l.var("f_top[25]"), l.var("c_ohi"), 1e-12 * R);
+}
+
 // the platen looks only at the atoms near its plane (candidates made anew at
 // reneighboring and whenever the plane has moved by skin/2): a platen that
 // travels many skins towards grains that hardly move (so no reneighboring
