@@ -43,6 +43,8 @@ action fix_membrane_pressure.cpp
 action fix_membrane_pressure.h
 action fix_membrane_servo.cpp
 action fix_membrane_servo.h
+action compute_membrane_guard.cpp
+action compute_membrane_guard.h
 
 # need GRANULAR
 action pair_gran_fazekas_history.cpp pair_gran_hooke_history.h

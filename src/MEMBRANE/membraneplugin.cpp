@@ -20,6 +20,7 @@
 #include "version.h"
 
 #include "bond_membrane.h"
+#include "compute_membrane_guard.h"
 #include "compute_membrane_outside.h"
 #include "fix_membrane_contacts.h"
 #include "fix_membrane_nve.h"
@@ -63,6 +64,8 @@ const Entry entries[] = {
     {"fix", "platen", "MEMBRANE rigid tilting platen", nullptr, &create_with_args<FixPlaten>},
     {"fix", "platen/zcylinder", "MEMBRANE hard cylinder with the platen's contacts", nullptr,
      &create_with_args<FixPlatenZCylinder>},
+    {"compute", "membrane/guard", "MEMBRANE what the run-away guard checks", nullptr,
+     &create_with_args<ComputeMembraneGuard>},
     {"compute", "membrane/outside", "MEMBRANE grains outside the membrane and platens", nullptr,
      &create_with_args<ComputeMembraneOutside>},
 };

@@ -11,5 +11,6 @@ set(MEMBRANE_PLUGIN_STYLE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/fix_platen.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fix_platen_zcylinder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/platen_seal.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/compute_membrane_guard.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compute_membrane_outside.cpp
 )

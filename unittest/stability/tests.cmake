@@ -47,3 +47,8 @@ foreach(_case nofix notplaten nogroup emptygroup)
     WORKING_DIRECTORY ${_guard_dir}
     PASS_REGEX "ERROR: Compute membrane/outside: ${_msg_${_case}}" LABELS stability TIMEOUT 120)
 endforeach()
+# compute membrane/guard (the guard's overlap, speed and non-finite checks)
+# against compute pair/local and atom-style variables reduced by max, 1, 2
+# and 4 ranks, newton on/off, two pair styles; its ERRORs
+membrane_add_test(test_membrane_guard SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_membrane_guard.cpp
+  NP 1 2 4 LABELS stability)
