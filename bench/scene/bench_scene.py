@@ -33,7 +33,7 @@ run_a_speedup_vs_tshare3_dt3e-6 in scene.json.
 G's grains with the pair style's default, with tshare 3, with tdamp body
 and with LAMMPS's gran/hertz/history, interleaved: bench/results/scene_pair.json.  Writes
 bench/results/scene.json (commit, CPU model, commands)."""
-import gzip, json, os, shutil, subprocess, sys, time
+import gzip, json, os, re, shutil, subprocess, sys, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
@@ -99,6 +99,19 @@ def perf_profile(a, prep, lmp, nseg):
     return {"command": cmd, "percent_of_samples": shares}
 
 
+def accuracy_dt_files():
+    """(tag, file name) of every accuracy_tshare{3,body}[_mnode<F>]_dts.json in
+    RESULTS, tshare 3 first, then by node mass (true mass first): tags
+    tshare3, tshare3_mnode1.5, ..., body, body_mnode2, ..."""
+    found = []
+    for name in os.listdir(RESULTS) if os.path.isdir(RESULTS) else ():
+        m = re.fullmatch(r"accuracy_tshare(3|body)(?:_mnode([0-9.]+))?_dts\.json", name)
+        if m:
+            tag = ("tshare3" if m.group(1) == "3" else "body") + ("_mnode" + m.group(2) if m.group(2) else "")
+            found.append(((m.group(1) != "3", float(m.group(2) or 1)), tag, name))
+    return [(tag, name) for _, tag, name in sorted(found)]
+
+
 def largest_dt_passing():
     """the accuracy benchmark's largest dt that passes its three criteria with
     every smaller dt of its sweep (dt_all_three: at that dt, whatever the
@@ -107,19 +120,14 @@ def largest_dt_passing():
     run_all.py --only accuracy --tshare 3|body --dts ... [--mnode F]), per setting;
     None where those files are not there"""
     out = {}
-    for tag, name in (("tshare3", "accuracy_tshare3_dts.json"), ("tshare3_mnode1.5", "accuracy_tshare3_mnode1.5_dts.json"),
-                      ("tshare3_mnode2", "accuracy_tshare3_mnode2_dts.json"),
-                      ("body", "accuracy_tsharebody_dts.json"), ("body_mnode1.5", "accuracy_tsharebody_mnode1.5_dts.json"),
-                      ("body_mnode2", "accuracy_tsharebody_mnode2_dts.json")):
-        path = os.path.join(RESULTS, name)
-        if os.path.exists(path):
-            with open(path) as f:
-                r = json.load(f)
-            out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"),
-                        "dt_all_three": r.get("largest_dt_both_stable"),
-                        "dt_majority_of_realisations": r.get("largest_dt_majority_pass_stable"),
-                        "source": "bench/results/" + name,
-                        "sweep": [e["dt"] for e in r["sweep"]["stable"]]}
+    for tag, name in accuracy_dt_files():
+        with open(os.path.join(RESULTS, name)) as f:
+            r = json.load(f)
+        out[tag] = {"dt": r.get("largest_dt_all_smaller_pass_stable"),
+                    "dt_all_three": r.get("largest_dt_both_stable"),
+                    "dt_majority_of_realisations": r.get("largest_dt_majority_pass_stable"),
+                    "source": "bench/results/" + name,
+                    "sweep": [e["dt"] for e in r["sweep"]["stable"]]}
     return out or None
 
 

@@ -286,6 +286,15 @@ class Scene(unittest.TestCase):
                     json.dump({"largest_dt_all_smaller_pass_stable": 4e-6,
                                "sweep": {"stable": [{"dt": 2e-6}, {"dt": 4e-6}]}}, f)
                 r = bench_scene.largest_dt_passing()
+                # every sweep there, tshare 3 first, then by node mass; other files ignored
+                for name in ("accuracy_tsharebody_mnode2.5_dts.json", "accuracy_tsharebody_dts.json",
+                             "accuracy_tshare3_dts.json", "accuracy_tsharebody_mnode10_dts.json"):
+                    with open(os.path.join(d, name), "w") as f:
+                        json.dump({"sweep": {"stable": []}}, f)
+                for name in ("accuracy_tshare3.json", "accuracy_tsharebody_mnode2_dts.png"):
+                    open(os.path.join(d, name), "w").close()
+                self.assertEqual(list(bench_scene.largest_dt_passing()),
+                                 ["tshare3", "tshare3_mnode2", "body", "body_mnode2.5", "body_mnode10"])
         self.assertEqual(list(r), ["tshare3_mnode2"])
         self.assertEqual((r["tshare3_mnode2"]["dt"], r["tshare3_mnode2"]["sweep"]), (4e-6, [2e-6, 4e-6]))
 
