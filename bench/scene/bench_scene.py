@@ -27,7 +27,8 @@ its symbols' shares of the samples ("where a node's time goes").
 --full --new VARS (instead of all that; [--strain-max 0.25]): run (a) to
 25 % with today's settings (tshare 3, dt 3e-6) and with VARS, one after the
 other: bench/results/scene_run_a.json; the wall-time ratios of it and of the
-earlier pairs kept as scene_run_a_<commit>.json (median, range) are
+earlier pairs kept as scene_run_a_<commit>.json (the previous pair is moved
+there when a new one starts) (median, range) are
 run_a_speedup_vs_tshare3_dt3e-6 in scene.json.
 --pair (instead of all that; with --dt 1e-6 --np 1 for issue 20's measure):
 G's grains with the pair style's default, with tshare 3, with tdamp body
@@ -206,6 +207,7 @@ def full_run_a(a, prep, head):
     and LAMMPS's loop time summed over its runs; run_a_speedup = today's wall
     time / the new one's (results/scene_run_a.json); each run's curve summarised
     (curve_summary) and kept (results/scene_run_a/, gzipped)"""
+    keep_previous_pair()
     new = new_vars(a.new)
     settings = {"today": {"tshare": 3, "dt": 3e-6}, "new": new}
     res = dict(head, settings={"scale": "paper", "run": "a", "ranks": a.np, "strain_max": a.strain_max,
@@ -233,6 +235,24 @@ def full_run_a(a, prep, head):
     path = write_json("scene_run_a.json", res)
     print("run (a) to %s: today / new wall time %.3f (loop %.3f); wrote %s" % (
         a.strain_max, res["run_a_speedup_vs_tshare3_dt3e6"], res["run_a_loop_speedup"], path))
+    # scene.json's key over every pair, this one included
+    scene = os.path.join(RESULTS, "scene.json")
+    if os.path.exists(scene):
+        with open(scene) as f:
+            sj = json.load(f)
+        sj["run_a_speedup_vs_tshare3_dt3e6"] = run_a_speedup()
+        write_json("scene.json", sj)
+
+
+def keep_previous_pair():
+    """the pair already in results/scene_run_a.json renamed to
+    scene_run_a_<its commit, 7 digits>.json before a new pair is run (kept for
+    run_a_speedup(); a pair of the same commit is replaced)"""
+    path = os.path.join(RESULTS, "scene_run_a.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            commit = json.load(f).get("commit") or "unknown"
+        os.replace(path, os.path.join(RESULTS, "scene_run_a_%s.json" % commit[:7]))
 
 
 def curve_summary(path):

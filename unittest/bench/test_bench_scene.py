@@ -362,6 +362,13 @@ class Scene(unittest.TestCase):
                     {"loop": loop / 2, "steps": 100, "atoms": 5, "sections": {"Pair": 2.0}}]
 
         with tempfile.TemporaryDirectory() as d:
+            # the pair of an earlier run is kept under its commit
+            with open(os.path.join(d, "scene_run_a.json"), "w") as f:
+                json.dump({"commit": "0123456789abcdef", "run_a_speedup_vs_tshare3_dt3e6": 1.5,
+                           "runs": {"today": {"wall_s": 1500.0}, "new": {"wall_s": 1000.0}},
+                           "settings": {"variants": {"new": {"dt": "5e-6"}}}}, f)
+            with open(os.path.join(d, "scene.json"), "w") as f:
+                json.dump({"commit": "x", "scene_vs_grains_cylinder": 1.4}, f)
             a = mock.Mock(np=2, lmp="lmp", strain_max="0.25", new="tshare=body,dt=5e-6,mnode_scale=2")
             with mock.patch.object(bench_scene.subprocess, "run", fake_run), \
                     mock.patch.object(bench_scene, "BASE", d), \
@@ -372,6 +379,9 @@ class Scene(unittest.TestCase):
                     mock.patch("builtins.print"):
                 bench_scene.full_run_a(a, d, {})
                 kept = sorted(os.listdir(os.path.join(d, "scene_run_a")))
+                with open(os.path.join(d, "scene_run_a_0123456.json")) as f:
+                    self.assertEqual(json.load(f)["run_a_speedup_vs_tshare3_dt3e6"], 1.5)
+                self.assertFalse(os.path.exists(os.path.join(d, "scene_run_a.json")))    # written by the mock
         self.assertEqual(len(seen), 2)
         self.assertIn("-var tshare 3 -var dt 3e-06", " ".join(seen[0]))
         self.assertIn("-var tshare body -var dt 5e-6 -var mnode_scale 2", " ".join(seen[1]))
@@ -385,6 +395,10 @@ class Scene(unittest.TestCase):
         self.assertAlmostEqual(c["mean_ratio_past_0.1"], 2.05)
         self.assertEqual((r["runs"]["new"]["curve"]["peak_strain"], r["runs"]["new"]["curve"]["last_ratio"]), (0.03, 2.0))
         self.assertEqual(kept, ["curve.run_a.new.dat.gz", "curve.run_a.today.dat.gz"])
+        # scene.json gets the key of the pairs on disk (here the kept one: the new pair went to the mock)
+        sj = written["scene.json"]
+        self.assertEqual(sj["scene_vs_grains_cylinder"], 1.4)
+        self.assertEqual(sj["run_a_speedup_vs_tshare3_dt3e6"]["values"], [1.5])
         # scene.json's key: every pair kept, their median
         with tempfile.TemporaryDirectory() as d:
             with mock.patch.object(bench_scene, "RESULTS", d):
