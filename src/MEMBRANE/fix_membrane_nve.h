@@ -10,11 +10,14 @@
 
 /* ----------------------------------------------------------------------
    fix membrane/nve: velocity-Verlet (NVE) integration of the group's atoms
-   as point masses (no rotation), the update of fix nve, over the list of
-   the group's owned atoms (MembraneGroupAtoms) instead of a mask test of
-   every atom: for the membrane's nodes among many more grains.  The same
-   arithmetic in the same order as fix nve, so the run is the same to the
-   last bit.  See doc/fix_membrane_nve.rst.
+   as point masses (no rotation), the update of fix nve, or with keyword
+   sphere as finite-size spheres (their rotation too), the update of fix
+   nve/sphere, over the list of the group's owned atoms
+   (MembraneGroupAtoms) instead of a mask test of every atom: for the
+   membrane's nodes among many more grains, and for the grains among the
+   nodes.  The same arithmetic in the same order as fix nve and fix
+   nve/sphere, so the run is the same to the last bit.  See
+   doc/fix_membrane_nve.rst.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -43,9 +46,10 @@ class FixMembraneNVE : public Fix {
 
  private:
   double dtv, dtf;
+  int sphere;    // 1: keyword sphere, the angular velocity too
   MembraneGroupAtoms atoms;
 
-  template <bool RMASS, bool DRIFT> void update_atoms();
+  template <bool RMASS, bool DRIFT, bool SPHERE> void update_atoms();
 };
 
 }    // namespace LAMMPS_NS

@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-
 using namespace membrane_testing;
 using namespace membrane_geometry;
 
@@ -147,14 +146,64 @@ TEST(MembraneNVE, PerTypeMass)
   if (rank() == 0) expect_same(ref, mine, "per-type mass");
 }
 
+// keyword sphere against fix nve/sphere: rotating spheres of the package's
+// law (friction, so torques), overlapping from the start, periodic in x and
+// y, re-sorted every 20 steps, crossing the ranks; x, v, f and omega to the
+// last bit
+TEST(MembraneNVE, SphereSameAsFixNVESphere)
+{
+  State ref, mine;
+  std::vector<double> wref, wmine;
+  for (const std::string odd : {"nve/sphere", "membrane/nve sphere"}) {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd("units si\natom_style sphere\natom_modify map array sort 20 0.0\nboundary p p f\n"
+          "comm_modify vel yes\nregion box block 0 6e-3 0 6e-3 -1e-3 7e-3\ncreate_box 1 box\n"
+          "lattice sc 1e-3 origin 0.5 0.5 0.5\nregion fill block 0 6e-3 0 6e-3 0 6e-3 units box\n"
+          "create_atoms 1 region fill\nvariable d atom 1e-3*(1.0+0.05*sin(1.7*id))\n"
+          "set group all diameter v_d\nset group all density 2500\n"
+          "variable vx atom 0.2*sin(2.3*id)\nvariable vy atom 0.2*cos(1.1*id)\n"
+          "variable vz atom 0.1*sin(0.7*id)\nvelocity all set v_vx v_vy v_vz\n"
+          "variable w atom 300*cos(0.9*id)\nset group all omega v_w v_w 0\n"
+          "pair_style gran/fazekas/history\npair_coeff * * 1e6 1.0 1e4 1.0 0.5\n"
+          "neighbor 0.2e-3 bin\nneigh_modify every 1 delay 0 check yes\ntimestep 1e-6\n"
+          "group odd id 1:1000:2\ngroup even subtract all odd\n"
+          "fix i1 odd " +
+          odd + "\nfix i2 even nve/sphere");
+    l.cmd("run 600");
+    EXPECT_GT(l.lmp->neighbor->ncalls, 2);
+    (odd == "nve/sphere" ? ref : mine) = state(l);
+    (odd == "nve/sphere" ? wref : wmine) = l.gather("omega", 3);
+  }
+  if (rank() == 0) {
+    expect_same(ref, mine, "sphere, " + std::to_string(nranks()) + " ranks");
+    EXPECT_EQ(max_abs_diff(wref, wmine), 0.0);
+    EXPECT_GT(max_abs(wmine), 1.0);    // the spheres do rotate
+  }
+}
+
 TEST(MembraneNVE, Errors)
 {
   make_data();
   {
     Lmp l(MPI_COMM_WORLD);
     l.cmd(head(MPI_COMM_WORLD));
-    expect_error(l, "fix i1 odd membrane/nve 1.0",
-                 "Illegal fix membrane/nve command: it takes no arguments");
+    expect_error(
+        l, "fix i1 odd membrane/nve 1.0",
+        "Illegal fix membrane/nve command: unknown keyword 1.0 \\(the only one is sphere\\)");
+    expect_error(l, "fix i1 odd membrane/nve sphere sphere",
+                 "Illegal fix membrane/nve command: at most one keyword \\(sphere\\), got 2");
+    l.cmd("set group odd diameter 0.0");
+    l.cmd("fix i1 odd membrane/nve sphere");
+    expect_error(l, "run 0",
+                 "Fix membrane/nve sphere requires extended particles: [0-9]+ atoms of group odd "
+                 "have radius 0");
+  }
+  {
+    Lmp l(MPI_COMM_WORLD);
+    l.cmd("units lj\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box");
+    expect_error(
+        l, "fix i1 all membrane/nve sphere",
+        "Fix membrane/nve sphere requires atom attributes radius, rmass, omega and torque");
   }
   {
     Lmp l(MPI_COMM_WORLD);
