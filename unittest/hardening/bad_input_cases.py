@@ -157,8 +157,11 @@ add("pair", "pair_no_ghost_velocity_hybrid", mem(head=MEM_HEAD.replace("comm_mod
 
 # fix membrane/nve (the messages also in unittest/membrane/test_membrane_nve.cpp)
 N = r"[Ff]ix membrane/nve"
-add("nve", "membrane_nve_argument", SPHERE + PAIR + "fix n all membrane/nve sphere\n",
-    r"Illegal fix membrane/nve command: it takes no arguments", N, ["np2"])
+add("nve", "membrane_nve_argument", SPHERE + PAIR + "fix n all membrane/nve spheres\n",
+    r"Illegal fix membrane/nve command: unknown keyword spheres \(the only one is sphere\)", N, ["np2"])
+add("nve", "membrane_nve_sphere_point", SPHERE + PAIR + "set atom 1 diameter 0.0\nfix n all membrane/nve sphere\n"
+    "run 0\n", r"Fix membrane/nve sphere requires extended particles: 1 atoms of group all have radius 0", N,
+    ["np2"])
 add("nve", "membrane_nve_respa", SPHERE + PAIR + "fix n all membrane/nve\nrun_style respa 2 2\n"
     "timestep 1e-7\nrun 1\n", r"Fix membrane/nve does not support run_style respa", N, ["np2"])
 
