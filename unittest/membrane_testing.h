@@ -119,5 +119,22 @@ inline double max_abs(const std::vector<double> &a)
   return d;
 }
 
+// 216 spheres of the package's scale on a simple cubic lattice of 1 mm in a
+// box periodic in x and y, diameters 0.95-1.05 mm (some pairs overlap from
+// the start) and velocities that differ from atom to atom, all by atom ID so
+// that every rank count makes the same scene; group odd: the odd IDs.
+// settings: commands before the box (e.g. "newton off\n")
+inline std::string sphere_lattice(const std::string &settings = "")
+{
+  return "units si\natom_style sphere\natom_modify map array\nboundary p p f\n" + settings +
+      "comm_modify vel yes\nregion box block 0 6e-3 0 6e-3 -1e-3 7e-3\ncreate_box 1 box\n"
+      "lattice sc 1e-3 origin 0.5 0.5 0.5\nregion fill block 0 6e-3 0 6e-3 0 6e-3 units box\n"
+      "create_atoms 1 region fill\nvariable d atom 1e-3*(1.0+0.05*sin(1.7*id))\n"
+      "set group all diameter v_d\nset group all density 2500\n"
+      "variable vx atom 0.2*sin(2.3*id)\nvariable vy atom 0.2*cos(1.1*id)\n"
+      "variable vz atom 0.1*sin(0.7*id)\nvelocity all set v_vx v_vy v_vz\n"
+      "group odd id 1:1000:2\n";
+}
+
 }    // namespace membrane_testing
 #endif

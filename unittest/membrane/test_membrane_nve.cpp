@@ -156,18 +156,12 @@ TEST(MembraneNVE, SphereSameAsFixNVESphere)
   std::vector<double> wref, wmine;
   for (const std::string odd : {"nve/sphere", "membrane/nve sphere"}) {
     Lmp l(MPI_COMM_WORLD);
-    l.cmd("units si\natom_style sphere\natom_modify map array sort 20 0.0\nboundary p p f\n"
-          "comm_modify vel yes\nregion box block 0 6e-3 0 6e-3 -1e-3 7e-3\ncreate_box 1 box\n"
-          "lattice sc 1e-3 origin 0.5 0.5 0.5\nregion fill block 0 6e-3 0 6e-3 0 6e-3 units box\n"
-          "create_atoms 1 region fill\nvariable d atom 1e-3*(1.0+0.05*sin(1.7*id))\n"
-          "set group all diameter v_d\nset group all density 2500\n"
-          "variable vx atom 0.2*sin(2.3*id)\nvariable vy atom 0.2*cos(1.1*id)\n"
-          "variable vz atom 0.1*sin(0.7*id)\nvelocity all set v_vx v_vy v_vz\n"
+    l.cmd(membrane_testing::sphere_lattice() +
+          "atom_modify sort 20 0.0\n"
           "variable w atom 300*cos(0.9*id)\nset group all omega v_w v_w 0\n"
           "pair_style gran/fazekas/history\npair_coeff * * 1e6 1.0 1e4 1.0 0.5\n"
           "neighbor 0.2e-3 bin\nneigh_modify every 1 delay 0 check yes\ntimestep 1e-6\n"
-          "group odd id 1:1000:2\ngroup even subtract all odd\n"
-          "fix i1 odd " +
+          "group even subtract all odd\nfix i1 odd " +
           odd + "\nfix i2 even nve/sphere");
     l.cmd("run 600");
     EXPECT_GT(l.lmp->neighbor->ncalls, 2);

@@ -18,22 +18,11 @@ using membrane_testing::Lmp;
 
 namespace {
 
-// 216 spheres on a simple cubic lattice of 1 mm, diameters 0.95-1.05 mm (so
-// some pairs overlap from the start), periodic in x and y, moving with
-// speeds that differ from atom to atom; atoms of odd ID in group odd
+// membrane_testing::sphere_lattice() with newton on or off and one of the two
+// pair styles; the guard's numbers and LAMMPS's own beside them
 std::string scene(const std::string &newton, const std::string &pair)
 {
-  std::string s = "units si\natom_style sphere\natom_modify map array\nboundary p p f\n"
-                  "newton " +
-      newton +
-      "\ncomm_modify vel yes\nregion box block 0 6e-3 0 6e-3 -1e-3 7e-3\ncreate_box 1 box\n"
-      "lattice sc 1e-3 origin 0.5 0.5 0.5\nregion fill block 0 6e-3 0 6e-3 0 6e-3 units box\n"
-      "create_atoms 1 region fill\n"
-      "variable d atom 1e-3*(1.0+0.05*sin(1.7*id))\nset group all diameter v_d\n"
-      "set group all density 2500\n"
-      "variable vx atom 0.2*sin(2.3*id)\nvariable vy atom 0.2*cos(1.1*id)\n"
-      "variable vz atom 0.1*sin(0.7*id)\nvelocity all set v_vx v_vy v_vz\n"
-      "group odd id 1:1000:2\n";
+  std::string s = membrane_testing::sphere_lattice("newton " + newton + "\n");
   if (pair == "fazekas")
     s += "pair_style gran/fazekas/history\npair_coeff * * 1e6 1.0 1e4 1.0 0.5\n";
   else
@@ -114,8 +103,9 @@ TEST(MembraneGuard, Errors)
     expect_error(l, "compute bad all membrane/guard extra",
                  "Compute membrane/guard: expected 'compute ID group membrane/guard', got 4");
     l.cmd("pair_style lj/cut 1e-3\npair_coeff * * 1e-20 1e-3");
-    expect_error(l, "run 0", "Compute membrane/guard requires a granular pair style .* not pair "
-                             "style lj/cut");
+    expect_error(l, "run 0",
+                 "Compute membrane/guard requires a granular pair style .* not pair "
+                 "style lj/cut");
     l.cmd("pair_style hybrid/overlay gran/fazekas/history lj/cut 1e-3\n"
           "pair_coeff * * gran/fazekas/history 1e6 1.0 1e4 1.0 0.5\n"
           "pair_coeff * * lj/cut 1e-20 1e-3");
