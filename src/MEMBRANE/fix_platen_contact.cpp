@@ -370,12 +370,8 @@ void FixPlatenContact::contact_forces()
   // sums on this rank: force on the wall (3), torque about the pivot (3),
   // counts (2), energy dissipated in this step
   double sums[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double omax = 0.0;
-  if (energy_tally && dissip_flag)
-    contact_loop<true>(sums, omax);
-  else
-    contact_loop<false>(sums, omax);
-  overlap_local = omax;
+  overlap_local = (energy_tally && dissip_flag) ? contact_loop<true>(sums)
+                                                : contact_loop<false>(sums);
   overlap_reduced = 0;
 
   double all[9];
@@ -392,11 +388,11 @@ void FixPlatenContact::contact_forces()
 
 /* ----------------------------------------------------------------------
    the loop over the atoms near the wall; ETALLY: the dissipated energy is
-   tallied (sums[8]); omax: the largest r - d of the group's atoms that
+   tallied (sums[8]); returns the largest r - d of the group's atoms that
    touch the wall or have passed through it
 ------------------------------------------------------------------------- */
 
-template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums, double &omax)
+template <bool ETALLY> double FixPlatenContact::contact_loop(double *sums)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -441,7 +437,7 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums, double 
   // a cylinder, as fix wall/gran zcylinder), a flat one for the platen
   model->radj = cyl ? -2.0 * zp : 0.0;
 
-  double worst = 0.0;    // omax, kept local in the loop
+  double worst = 0.0;
 
   for (int k = 0; k < nscan; k++) {
     const int i = idx ? idx[k] : k;
@@ -548,7 +544,7 @@ template <bool ETALLY> void FixPlatenContact::contact_loop(double *sums, double 
     sums[5] -= tmp[2] + ti[2];
     sums[6] += 1.0;
   }
-  omax = worst;
+  return worst;
 }
 
 /* ----------------------------------------------------------------------

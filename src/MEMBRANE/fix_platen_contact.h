@@ -117,7 +117,7 @@ class FixPlatenContact : public Fix {
   void use_counts();
   void set_energy_model();
   void build_candidates();
-  template <bool ETALLY> void contact_loop(double *sums, double &omax);
+  template <bool ETALLY> double contact_loop(double *sums);
 };
 
 }    // namespace LAMMPS_NS
